@@ -18,7 +18,9 @@
 //
 //     load.coupling * phi'' + load.mass * q'' = load.force
 //
-// so the ship side assembles and solves the (n+1)x(n+1) symmetric system
+// so the ship side assembles and solves the (n+1)x(n+1) system (symmetric
+// for a tank derived from one Lagrangian; the asymptotic multimodal system
+// is not exactly symmetric, so the solve uses LU with partial pivoting)
 //
 //     [ J_S + A44 + inertia   coupling^T ] [phi'']   [ M_ship + moment ]
 //     [ coupling              mass       ] [ q'' ] = [ force           ]
@@ -58,7 +60,7 @@ struct TankLoad {
   double moment = 0.0;       ///< N m, part of M_fl not proportional to accelerations
   double inertia = 0.0;      ///< kg m^2, I_l: M_fl contains -inertia * phi''
   Eigen::VectorXd coupling;  ///< c_n, units of moment per unit q''
-  Eigen::MatrixXd mass;      ///< symmetric positive definite, n x n
+  Eigen::MatrixXd mass;      ///< n x n, invertible (symmetric for a Lagrangian tank)
   Eigen::VectorXd force;     ///< generalised forces on q, everything but the accelerations
 
   void resize(int n) {
@@ -70,11 +72,13 @@ struct TankLoad {
 
 /// What a tank model needs to know of the ship that carries it when it is
 /// built from a scene. Heights are measured from G, positive up (m).
+/// On a rig (forced mode) the roll axis plays the part of G and there is no hull.
 struct ShipSite {
+  bool on_ship = true;    ///< false on a forced-roll rig
   double rho = 1000.0;    ///< kg/m^3, water density (also the default liquid density)
   double g = 9.81;        ///< m/s^2
-  double keel_z = 0.0;    ///< m, height of the keel above G (negative)
-  double deck_z = 0.0;    ///< m, height of the deck above G
+  double keel_z = 0.0;    ///< m, height of the keel above the roll axis (negative; ship only)
+  double deck_z = 0.0;    ///< m, height of the deck above the roll axis (ship only)
 };
 
 /// One output channel of a tank, declared once with its unit (carried into
@@ -99,6 +103,9 @@ class TankModel {
 
   /// Short model name as used in scenes: "none", "multimodal", "sph".
   virtual std::string kind() const = 0;
+
+  /// First linear sloshing frequency (rad/s) of the tank, 0 if it has none.
+  virtual double natural_frequency() const { return 0.0; }
 
   /// Number of generalised coordinates q integrated together with roll.
   virtual int dof() const { return 0; }
