@@ -1,5 +1,14 @@
 # Thin command-line front ends; no physics lives here.
-add_executable(slosh
-  main.cpp
+add_library(slosh_app STATIC
+  Args.cpp
+  BenchCommand.cpp
+  ForcedCommand.cpp
+  ResultFiles.cpp
+  RunCommand.cpp
+  SweepCommand.cpp
+  TankRegistry.cpp
 )
-target_link_libraries(slosh PRIVATE shipdynamics multimodal solver)
+target_link_libraries(slosh_app PUBLIC shipdynamics multimodal solver)
+
+add_executable(slosh main.cpp)
+target_link_libraries(slosh PRIVATE slosh_app)

@@ -1,2 +1,42 @@
+// slosh: command-line front end. No physics here: it parses arguments, loads
+// scenes, calls shipdynamics (and through the registry, the tanks), and writes
+// results. Exit codes: 0 success, 1 the simulation failed (solver or tank
+// model error), 2 bad command line, 3 bad input file (scene, ship, table).
+
+#include "apps/Commands.hpp"
+
 #include <cstdio>
-int main() { std::puts("slosh: under construction"); return 0; }
+#include <cstring>
+#include <string>
+
+namespace {
+
+const char* kUsage =
+    "slosh: roll of a ship coupled to the liquid in its tanks\n"
+    "\n"
+    "usage: slosh COMMAND [options]   (slosh COMMAND --help for details)\n"
+    "  run     SCENE [--omega W] [--out DIR]            one time-domain run\n"
+    "  sweep   SCENE [--omega W1,W2,..] [--periods N] [--out DIR]\n"
+    "                                                   steady roll amplitude against frequency\n"
+    "  forced  SCENE [--omega W1,..] [--amplitude-deg A] [--periods N] [--out DIR]\n"
+    "                                                   a tank alone in prescribed roll (sloshing rig)\n"
+    "  bench   SCENE [--repeats N]                      cost and error of a sweep against a 100x tighter tolerance\n"
+    "\n"
+    "exit codes: 0 success, 1 simulation failed, 2 bad command line, 3 bad input file\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    std::fputs(kUsage, argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string cmd = argv[1];
+  const slosh::app::Args args(argc - 2, argv + 2);
+  if (cmd == "run") return slosh::app::cmd_run(args);
+  if (cmd == "sweep") return slosh::app::cmd_sweep(args);
+  if (cmd == "forced") return slosh::app::cmd_forced(args);
+  if (cmd == "bench") return slosh::app::cmd_bench(args);
+  std::fprintf(stderr, "slosh: unknown command '%s'\n\n%s", cmd.c_str(), kUsage);
+  return 2;
+}

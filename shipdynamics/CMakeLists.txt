@@ -1,7 +1,16 @@
 # The ship: roll equation, hydrodynamic table, GZ, waves, ramps, the coupled
 # time integration, and the tank-moment interface every tank implements.
 add_library(shipdynamics
+  CoupledRoll.cpp
+  ForcedRoll.cpp
+  GzCurve.cpp
+  HydroTable.cpp
+  OdeSolver.cpp
+  RollEquation.cpp
+  Scene.cpp
   SceneSection.cpp
+  Ship.cpp
+  SteadyState.cpp
   TankModel.cpp
 )
 target_include_directories(shipdynamics PUBLIC ${PROJECT_SOURCE_DIR})

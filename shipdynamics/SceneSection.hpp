@@ -47,6 +47,9 @@ class SceneSection {
   SceneSection(YAML::Node node, std::string file, std::string path);
 
   bool has(const std::string& key) const;
+  /// The YAML node under key as written (for recipes rebuilt later, e.g. a
+  /// tank per sweep frequency); does not mark the key as read.
+  YAML::Node raw(const std::string& key) const { return node_[key]; }
 
   double number(const std::string& key, const Range& r, const std::string& unit);
   double number(const std::string& key, double fallback, const Range& r, const std::string& unit);

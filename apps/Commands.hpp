@@ -1,0 +1,55 @@
+#pragma once
+// The slosh commands and the small argument parser they share.
+
+#include "shipdynamics/Scene.hpp"
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace slosh::app {
+
+enum ExitCode { kOk = 0, kSimulationFailed = 1, kBadCommandLine = 2, kBadInput = 3 };
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Options of the form --name VALUE (or --name=VALUE) and one positional SCENE.
+class Args {
+ public:
+  Args(int argc, char** argv);
+  bool help() const { return help_; }
+  /// Checks that only these options were given and exactly one positional.
+  void allow(const std::vector<std::string>& names) const;
+  const std::string& scene() const;
+  std::optional<std::string> get(const std::string& name) const;
+  std::optional<double> number(const std::string& name, double min, double max) const;
+  std::optional<std::vector<double>> numbers(const std::string& name) const;
+  std::string out_dir() const { return get("out").value_or("out"); }
+
+ private:
+  std::map<std::string, std::string> opts_;
+  std::vector<std::string> positional_;
+  bool help_ = false;
+};
+
+/// The tanks this build knows, by scene name (none, multimodal, sph).
+const TankRegistry& tank_registry();
+
+/// Loads a scene, turning every input problem into a SceneError.
+RollScene load(const std::string& path);
+
+int cmd_run(const Args& a);
+int cmd_sweep(const Args& a);
+int cmd_forced(const Args& a);
+int cmd_bench(const Args& a);
+
+/// Runs body, mapping exceptions to messages on stderr and exit codes.
+int guarded(const char* command, const std::function<int()>& body);
+
+/// The resolved scene as YAML text (stored in every HDF5 result).
+std::string scene_yaml(const RollScene& s);
+
+}  // namespace slosh::app

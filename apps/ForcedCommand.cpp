@@ -1,0 +1,96 @@
+#include "apps/Commands.hpp"
+#include "apps/ResultFiles.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace slosh::app {
+
+namespace {
+const char* kHelp =
+    "usage: slosh forced SCENE [--omega W1,W2,...] [--amplitude-deg A] [--periods N] [--out DIR]\n"
+    "Rolls the scene's tank alone, theta = A sin(w t) (with the forced.ramp_periods\n"
+    "sin^2 ramp), about its roll axis (G for a ship scene; the ship's hydrodynamic\n"
+    "table plays no part), and reports the first harmonic of the liquid moment\n"
+    "over the last forced.analysis_periods periods, M1 = M_a sin(w t - eps).\n"
+    "Writes DIR/forced.csv (omega, moment_amplitude [N m], phase_lag_deg in\n"
+    "(-180, 180], moment_in_phase = M_a cos eps, moment_quadrature = M_a sin eps\n"
+    "(> 0: the liquid damps the motion), periodic, ...) and DIR/forced.h5.\n";
+}
+
+int cmd_forced(const Args& a) {
+  if (a.help()) return std::fputs(kHelp, stdout), kOk;
+  return guarded("forced", [&] {
+    a.allow({"omega", "amplitude-deg", "periods", "out"});
+    RollScene sc = load(a.scene());
+    ForcedRollSettings fs = sc.forced.value_or(ForcedRollSettings{});
+    if (!sc.forced) {
+      fs.solver = sc.solver;
+      fs.analysis_periods = 3;
+    }
+    if (auto A = a.number("amplitude-deg", 1e-9, 45)) fs.amplitude = *A * M_PI / 180.0;
+    if (auto p = a.number("periods", 1, 1e6)) fs.periods = static_cast<int>(*p);
+    if (!(fs.amplitude > 0)) throw UsageError("no amplitude: give --amplitude-deg A or forced.amplitude_deg");
+    if (fs.periods < fs.ramp_periods + fs.analysis_periods)
+      throw UsageError("--periods must cover the ramp and the analysed periods");
+    const std::vector<double> omegas = a.numbers("omega").value_or(sc.forced_omegas);
+    if (omegas.empty()) throw UsageError("no frequencies: give --omega W1,... or forced.omega");
+
+    CsvTable csv;
+    csv.header = {"omega", "moment_amplitude", "phase_lag_deg", "moment_in_phase", "moment_quadrature",
+                  "periodic", "period_spread", "amplitude_deg", "steps", "rhs_evals", "wall_s"};
+    std::vector<ForcedRollResult> results;
+    std::vector<double> walls;
+    for (std::size_t i = 0; i < omegas.size(); ++i) {
+      fs.omega = omegas[i];
+      auto tank = sc.tank.make();
+      const auto t0 = std::chrono::steady_clock::now();
+      results.push_back(run_forced_roll(*tank, fs));
+      walls.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      const ForcedRollResult& r = results.back();
+      const auto [lo, hi] = std::minmax_element(r.per_period_amplitude.begin(), r.per_period_amplitude.end());
+      const double spread = *hi > 0 ? (*hi - *lo) / *hi : 0.0;
+      std::fprintf(stderr, "forced %zu/%zu: omega %.4g rad/s, M_a %.5g N m, eps %.4g deg, periodic %d (%.2f s)\n",
+                   i + 1, omegas.size(), r.omega, r.harmonic.amplitude, r.harmonic.phase_lag * 180 / M_PI,
+                   r.periodic ? 1 : 0, walls.back());
+      csv.add({num(r.omega), num(r.harmonic.amplitude), num(r.harmonic.phase_lag * 180 / M_PI),
+               num(r.harmonic.in_phase), num(r.harmonic.quadrature), r.periodic ? "1" : "0", num(spread),
+               num(fs.amplitude * 180 / M_PI), std::to_string(r.stats.steps), std::to_string(r.stats.rhs_evals),
+               num(walls.back())});
+    }
+    const std::string dir = a.out_dir();
+    make_directory(dir);
+    AtomicFile h5(dir + "/forced.h5");
+    {
+      H5Writer w(h5.temp_path());
+      w.attribute(w.root(), "scene_file", sc.file);
+      w.attribute(w.root(), "scene", scene_yaml(sc));
+      w.attribute(w.root(), "amplitude", fs.amplitude);
+      w.attribute(w.root(), "periodic_tolerance", fs.periodic_tolerance);
+      for (std::size_t i = 0; i < results.size(); ++i) {
+        const ForcedRollResult& r = results[i];
+        char name[32];
+        std::snprintf(name, sizeof name, "omega_%02zu", i);
+        const hid_t g = w.group(w.root(), name);
+        w.attribute(g, "omega", r.omega);
+        w.attribute(g, "moment_amplitude", r.harmonic.amplitude);
+        w.attribute(g, "phase_lag", r.harmonic.phase_lag);
+        w.attribute(g, "periodic", static_cast<long>(r.periodic));
+        std::string warn;
+        for (const auto& s : r.warnings) warn += s + "\n";
+        w.attribute(g, "warnings", warn);
+        w.stats(g, r.stats);
+        w.dataset(g, "per_period_moment_amplitude", r.per_period_amplitude, "N m");
+        w.history(g, r.history);
+      }
+      w.close();
+    }
+    csv.write(dir + "/forced.csv");
+    h5.commit();
+    std::printf("wrote %s/forced.csv and %s/forced.h5\n", dir.c_str(), dir.c_str());
+    return kOk;
+  });
+}
+
+}  // namespace slosh::app

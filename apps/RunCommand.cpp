@@ -1,0 +1,82 @@
+#include "apps/Commands.hpp"
+#include "apps/ResultFiles.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace slosh::app {
+
+namespace {
+const char* kHelp =
+    "usage: slosh run SCENE [--omega W] [--out DIR]\n"
+    "One time-domain run of the scene's ship (and tank). With waves it runs\n"
+    "sweep.periods periods at W rad/s (--omega, else waves.omega); in calm water\n"
+    "(waves.steepness 0) it runs a free decay of free_decay.duration seconds.\n"
+    "Writes DIR/run.h5 (every history with units, the resolved scene, solver\n"
+    "statistics) and DIR/run.csv. DIR defaults to ./out.\n";
+}
+
+int cmd_run(const Args& a) {
+  if (a.help()) return std::fputs(kHelp, stdout), kOk;
+  return guarded("run", [&] {
+    a.allow({"omega", "out"});
+    const RollScene sc = load(a.scene());
+    const auto w_arg = a.number("omega", 1e-6, 1e6);
+    RollRunResult run;
+    double omega = 0.0;
+    HydroCoefficients coeff;
+    std::string kind;
+    if (sc.steepness > 0) {
+      if (!w_arg && !sc.run_omega)
+        throw UsageError("the scene has waves but no waves.omega: give --omega W");
+      omega = w_arg ? *w_arg : *sc.run_omega;
+      WaveRunResult r = run_wave(sc, omega);
+      run = std::move(r.run);
+      coeff = r.coeff;
+      kind = "regular_wave";
+      std::printf("omega %.6g rad/s: steady roll amplitude %.6g deg (last %d periods), periodic %d\n", omega,
+                  r.steady.amplitude * 180.0 / M_PI, sc.steady.analysis_periods, r.steady.periodic ? 1 : 0);
+    } else {
+      if (w_arg) throw UsageError("--omega needs a scene with waves (waves.steepness > 0)");
+      DecayRunResult r = run_decay(sc);
+      run = std::move(r.run);
+      omega = r.omega_coefficients;
+      coeff = r.coeff;
+      kind = "free_decay";
+      std::printf("free decay over %.6g s, coefficients at %.6g rad/s\n", sc.decay_duration, omega);
+    }
+    const std::string dir = a.out_dir();
+    make_directory(dir);
+    AtomicFile h5(dir + "/run.h5");
+    {
+      H5Writer w(h5.temp_path());
+      w.attribute(w.root(), "scene_file", sc.file);
+      w.attribute(w.root(), "scene", scene_yaml(sc));
+      w.attribute(w.root(), "run_kind", kind);
+      w.attribute(w.root(), "omega", omega);
+      w.attribute(w.root(), "A44", coeff.A44);
+      w.attribute(w.root(), "B44", coeff.B44);
+      w.attribute(w.root(), "alpha0", coeff.alpha0);
+      w.attribute(w.root(), "hydro_extrapolated", static_cast<long>(coeff.extrapolated));
+      std::string warn;
+      for (const auto& s : run.warnings) warn += s + "\n";
+      w.attribute(w.root(), "warnings", warn);
+      w.stats(w.root(), run.stats);
+      w.history(w.group(w.root(), "history"), run.history);
+      std::vector<double> et, ep;
+      for (const auto& e : run.extrema) et.push_back(e.t), ep.push_back(e.phi);
+      const hid_t g = w.group(w.root(), "extrema");
+      w.dataset(g, "t", et, "s");
+      w.dataset(g, "phi", ep, "rad");
+      w.close();
+    }
+    write_history_csv(run.history, dir + "/run.csv");
+    h5.commit();
+    for (const auto& s : run.warnings) std::fprintf(stderr, "slosh run: warning: %s\n", s.c_str());
+    std::printf("wrote %s/run.h5 and %s/run.csv (%zu samples, %ld steps, %ld RHS evaluations)\n", dir.c_str(),
+                dir.c_str(), run.history.rows(), run.stats.steps, run.stats.rhs_evals);
+    return kOk;
+  });
+}
+
+}  // namespace slosh::app

@@ -1,0 +1,103 @@
+#include "apps/Commands.hpp"
+#include "apps/ResultFiles.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace slosh::app {
+
+namespace {
+const char* kHelp =
+    "usage: slosh sweep SCENE [--omega W1,W2,...] [--periods N] [--out DIR]\n"
+    "For each wave frequency (--omega, else sweep.omega) runs N excitation\n"
+    "periods (--periods, else sweep.periods, default 30) and reports the steady\n"
+    "roll amplitude: max |phi| over the last sweep.analysis_periods (3) periods,\n"
+    "from the extrema located on the integrator's dense output. `periodic` is 1\n"
+    "when the per-period amplitudes of those periods agree within\n"
+    "sweep.periodic_tolerance (0.5 %).\n"
+    "Writes DIR/sweep.csv (omega [rad/s], roll_amplitude_deg, periodic, ...) and\n"
+    "DIR/sweep.h5 (every time series). DIR defaults to ./out.\n";
+}
+
+int cmd_sweep(const Args& a) {
+  if (a.help()) return std::fputs(kHelp, stdout), kOk;
+  return guarded("sweep", [&] {
+    a.allow({"omega", "periods", "out"});
+    RollScene sc = load(a.scene());
+    if (auto p = a.number("periods", 1, 1e6)) {
+      sc.steady.periods = static_cast<int>(*p);
+      if (sc.steady.periods < sc.steady.analysis_periods)
+        throw UsageError("--periods must be at least sweep.analysis_periods");
+    }
+    std::vector<double> omegas = a.numbers("omega").value_or(sc.sweep_omegas);
+    if (omegas.empty()) throw UsageError("the scene has no sweep.omega list: give --omega W1,W2,...");
+    if (!(sc.steepness > 0)) throw SceneError(sc.file + ": key 'waves.steepness': a sweep needs waves (steepness > 0)");
+    for (double w : omegas) sc.ship->hydro.at(w, sc.allow_extrapolation);  // refuse before running anything
+
+    CsvTable csv;
+    csv.header = {"omega", "roll_amplitude_deg", "periodic", "period_spread", "A44", "B44", "alpha0",
+                  "hydro_extrapolated", "steps", "rhs_evals", "error_test_failures", "wall_s"};
+    std::vector<WaveRunResult> results;
+    std::vector<double> walls;
+    for (std::size_t i = 0; i < omegas.size(); ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      results.push_back(run_wave(sc, omegas[i]));
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      walls.push_back(wall);
+      const WaveRunResult& r = results.back();
+      std::fprintf(stderr, "sweep %zu/%zu: omega %.4g rad/s, roll %.5g deg, periodic %d (%.2f s)\n", i + 1,
+                   omegas.size(), r.omega, r.steady.amplitude * 180 / M_PI, r.steady.periodic ? 1 : 0, wall);
+      csv.add({num(r.omega), num(r.steady.amplitude * 180 / M_PI), r.steady.periodic ? "1" : "0",
+               num(r.steady.spread), num(r.coeff.A44), num(r.coeff.B44), num(r.coeff.alpha0),
+               r.coeff.extrapolated ? "1" : "0", std::to_string(r.run.stats.steps),
+               std::to_string(r.run.stats.rhs_evals), std::to_string(r.run.stats.error_test_failures),
+               num(wall)});
+    }
+
+    const std::string dir = a.out_dir();
+    make_directory(dir);
+    AtomicFile h5(dir + "/sweep.h5");
+    {
+      H5Writer w(h5.temp_path());
+      w.attribute(w.root(), "scene_file", sc.file);
+      w.attribute(w.root(), "scene", scene_yaml(sc));
+      w.attribute(w.root(), "periodic_tolerance", sc.steady.periodic_tolerance);
+      w.attribute(w.root(), "analysis_periods", static_cast<long>(sc.steady.analysis_periods));
+      w.attribute(w.root(), "periods", static_cast<long>(sc.steady.periods));
+      std::vector<double> om, amp;
+      for (std::size_t i = 0; i < results.size(); ++i) {
+        const WaveRunResult& r = results[i];
+        om.push_back(r.omega);
+        amp.push_back(r.steady.amplitude);
+        char name[32];
+        std::snprintf(name, sizeof name, "omega_%02zu", i);
+        const hid_t g = w.group(w.root(), name);
+        w.attribute(g, "omega", r.omega);
+        w.attribute(g, "roll_amplitude", r.steady.amplitude);
+        w.attribute(g, "periodic", static_cast<long>(r.steady.periodic));
+        w.attribute(g, "period_spread", r.steady.spread);
+        w.attribute(g, "hydro_extrapolated", static_cast<long>(r.coeff.extrapolated));
+        std::string warn;
+        for (const auto& s : r.run.warnings) warn += s + "\n";
+        w.attribute(g, "warnings", warn);
+        w.attribute(g, "wall_s", walls[i]);
+        w.stats(g, r.run.stats);
+        w.dataset(g, "per_period_amplitude", r.steady.per_period, "rad");
+        w.history(g, r.run.history);
+      }
+      w.dataset(w.root(), "omega", om, "rad/s");
+      w.dataset(w.root(), "roll_amplitude", amp, "rad");
+      w.close();
+    }
+    csv.write(dir + "/sweep.csv");
+    h5.commit();
+    std::printf("omega[rad/s]  roll_amplitude[deg]  periodic\n");
+    for (const auto& r : results)
+      std::printf("%8.4f      %12.6f        %d\n", r.omega, r.steady.amplitude * 180 / M_PI, r.steady.periodic ? 1 : 0);
+    std::printf("wrote %s/sweep.csv and %s/sweep.h5\n", dir.c_str(), dir.c_str());
+    return kOk;
+  });
+}
+
+}  // namespace slosh::app

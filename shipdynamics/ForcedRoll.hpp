@@ -1,0 +1,61 @@
+#pragma once
+// The sloshing rig: a tank rolled alone with a prescribed motion
+//   theta(t) = theta_a D(t) sin(w t)
+// about its roll axis (the ship's G for a ship scene), D the sin^2 ramp, and
+// the first harmonic of the liquid moment over the last whole periods
+// (forced-tanks.md):  M1(t) = M_a sin(w t - eps),
+//   in-phase  M_a cos(eps) = (2/tau) int M sin(w t) dt,
+//   quadrature M_a sin(eps) = -(2/tau) int M cos(w t) dt  (> 0: the liquid damps).
+// The projections use the rectangle rule on whole periods sampled uniformly,
+// exact for every harmonic below half the sampling rate.
+// An ODE tank is integrated with SUNDIALS (mass q'' = force - coupling theta'');
+// a sub-stepped tank is advanced from sample to sample.
+
+#include "shipdynamics/CoupledRoll.hpp"
+#include "shipdynamics/OdeSolver.hpp"
+#include "shipdynamics/Ramp.hpp"
+#include "shipdynamics/TankModel.hpp"
+
+#include <vector>
+
+namespace slosh {
+
+struct ForcedRollSettings {
+  double amplitude = 0.0;       ///< theta_a, rad
+  double omega = 0.0;           ///< rad/s
+  int periods = 12;             ///< simulated excitation periods
+  int ramp_periods = 0;         ///< sin^2 ramp length in periods (0 = impulsive start)
+  int analysis_periods = 3;     ///< last whole periods analysed
+  int samples_per_period = 128;
+  double periodic_tolerance = 0.005;  ///< relative, per-period first-harmonic amplitudes
+  SolverSettings solver;
+};
+
+struct FirstHarmonic {
+  double amplitude = 0.0;   ///< M_a, N m
+  double phase_lag = 0.0;   ///< eps, rad, in (-pi, pi]
+  double in_phase = 0.0;    ///< M_a cos eps, N m
+  double quadrature = 0.0;  ///< M_a sin eps, N m
+};
+
+/// First harmonic of uniformly sampled m(t) over [t0, t0 + k T) (samples
+/// t0 + i dt, i < k T/dt, whole periods).
+FirstHarmonic first_harmonic(const std::vector<double>& t, const std::vector<double>& m, double omega,
+                             double t0, double t1);
+
+struct ForcedRollResult {
+  double omega = 0.0;
+  FirstHarmonic harmonic;
+  std::vector<double> per_period_amplitude;  ///< N m, M_a of each analysed period
+  bool periodic = false;
+  History history;  ///< t, theta, theta_dot, theta_ddot, moment, tank channels
+  SolverStats stats;
+  std::vector<std::string> warnings;
+};
+
+/// The prescribed motion at t.
+RollMotion forced_motion(const ForcedRollSettings& s, double t);
+
+ForcedRollResult run_forced_roll(TankModel& tank, const ForcedRollSettings& s);
+
+}  // namespace slosh

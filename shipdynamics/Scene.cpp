@@ -1,0 +1,188 @@
+#include "shipdynamics/Scene.hpp"
+
+#include "shipdynamics/RollEquation.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace slosh {
+
+std::unique_ptr<TankModel> make_no_tank(SceneSection& tank, const ShipSite&) {
+  tank.finish();
+  return std::make_unique<NoTank>();
+}
+
+std::unique_ptr<TankModel> TankSpec::make() const {
+  SceneSection s(node, file, "tank");
+  s.choice("model", {model});
+  return factory(s, site);
+}
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+SolverSettings read_solver(SceneSection s) {
+  SolverSettings o;
+  o.method = parse_ode_method(s.choice("method", {"cvode_adams", "cvode_bdf", "arkode_verner8"}, "cvode_adams"));
+  o.rtol = s.number("rtol", 1e-10, Range{1e-14, 1e-2, false, false}, "");
+  o.atol = s.number("atol", 1e-12, Range{1e-16, 1e-2, false, false}, "rad, rad/s, m, m/s");
+  o.max_step = s.number("max_step", 0.0, Range::non_negative(), "s");
+  s.finish();
+  return o;
+}
+
+RollScene parse(SceneSection& root, const TankRegistry& tanks) {
+  RollScene sc;
+  sc.file = root.file();
+  ShipSite site;
+  if (root.has("ship")) {
+    sc.ship_file = root.file_path("ship");
+    sc.ship = std::make_shared<const Ship>(load_ship(sc.ship_file));
+    site = sc.ship->site();
+  } else {
+    SceneSection env = root.optional_section("environment");
+    site.on_ship = false;
+    site.rho = env.number("density", 1000.0, Range::between(500.0, 2000.0), "kg/m^3");
+    site.g = env.number("gravity", 9.81, Range::between(1.0, 20.0), "m/s^2");
+    env.finish();
+  }
+
+  // Tank: built once here so that its keys are checked at load time (and
+  // recorded in the resolved scene); every run builds a fresh one from the node.
+  {
+    std::vector<std::string> names;
+    for (const auto& kv : tanks) names.push_back(kv.first);
+    SceneSection t = root.optional_section("tank");
+    sc.tank.model = t.choice("model", names, "none");
+    sc.tank.factory = tanks.at(sc.tank.model);
+    sc.tank.file = root.file();
+    sc.tank.site = site;
+    sc.tank.node = root.has("tank") ? root.raw("tank") : YAML::Node(YAML::NodeType::Map);
+    sc.tank.factory(t, site);
+  }
+
+  // Waves and the hydrodynamic coefficients.
+  SceneSection waves = root.optional_section("waves");
+  sc.steepness = waves.number("steepness", 0.0, Range::between(0.0, 0.2), "H/lambda");
+  sc.ramp_periods = waves.integer("ramp_periods", 0, Range::between(0, 1000));
+  if (waves.has("omega")) sc.run_omega = waves.number("omega", Range::positive(), "rad/s");
+  waves.finish();
+  SceneSection hydro = root.optional_section("hydro");
+  sc.allow_extrapolation = hydro.flag("allow_extrapolation", false);
+  hydro.finish();
+
+  if (root.has("sweep")) {
+    SceneSection sw = root.section("sweep");
+    sc.sweep_omegas = sw.numbers("omega", Range::positive(), "rad/s");
+    sc.steady.periods = sw.integer("periods", 30, Range::between(1, 100000));
+    sc.steady.analysis_periods = sw.integer("analysis_periods", 3, Range::between(1, sc.steady.periods));
+    sc.steady.periodic_tolerance = sw.number("periodic_tolerance", 0.005, Range{0.0, 1.0, true, false}, "relative");
+    sw.finish();
+  }
+  if (root.has("free_decay")) {
+    SceneSection fd = root.section("free_decay");
+    sc.decay_duration = fd.number("duration", Range::positive(), "s");
+    if (fd.has("hydro_omega")) sc.decay_omega = fd.number("hydro_omega", Range::positive(), "rad/s");
+    fd.finish();
+  }
+  SceneSection init = root.optional_section("initial");
+  sc.phi0 = init.number("roll_deg", 0.0, Range::between(-89.0, 89.0), "deg") * kDeg;
+  sc.phi_dot0 = init.number("roll_rate_deg_s", 0.0, Range::between(-1e4, 1e4), "deg/s") * kDeg;
+  init.finish();
+  SceneSection out = root.optional_section("output");
+  sc.samples_per_period = out.integer("samples_per_period", 64, Range::between(8, 100000));
+  out.finish();
+  sc.solver = read_solver(root.optional_section("solver"));
+  SceneSection cpl = root.optional_section("coupling");
+  sc.coupling_interval = cpl.number("interval", 0.0, Range::non_negative(), "s");
+  cpl.finish();
+
+  if (root.has("forced")) {
+    SceneSection f = root.section("forced");
+    ForcedRollSettings fs;
+    fs.amplitude = f.number("amplitude_deg", Range{0.0, 45.0, true, false}, "deg") * kDeg;
+    fs.periods = f.integer("periods", 12, Range::between(1, 100000));
+    fs.ramp_periods = f.integer("ramp_periods", 0, Range::between(0, fs.periods - 1));
+    fs.analysis_periods = f.integer("analysis_periods", std::min(3, fs.periods - fs.ramp_periods),
+                                    Range::between(1, fs.periods - fs.ramp_periods));
+    fs.samples_per_period = f.integer("samples_per_period", 128, Range::between(8, 100000));
+    fs.periodic_tolerance = f.number("periodic_tolerance", 0.005, Range{0.0, 1.0, true, false}, "relative");
+    fs.solver = sc.solver;
+    if (f.has("omega") && f.has("period_ratios")) f.fail("period_ratios", "give either omega or period_ratios, not both");
+    if (f.has("period_ratios")) {
+      const double w1 = sc.tank.make()->natural_frequency();
+      if (!(w1 > 0)) f.fail("period_ratios", "needs a tank with a sloshing frequency (use omega)");
+      for (double r : f.numbers("period_ratios", Range::positive(), "T/T1")) sc.forced_omegas.push_back(w1 / r);
+    } else if (f.has("omega")) {
+      sc.forced_omegas = f.numbers("omega", Range::positive(), "rad/s");
+    }
+    f.finish();
+    sc.forced = fs;
+  }
+  root.finish();
+  sc.resolved = root.resolved();
+  return sc;
+}
+
+}  // namespace
+
+RollScene load_scene(const std::string& path, const TankRegistry& tanks) {
+  SceneSection root = SceneSection::load_file(path);
+  return parse(root, tanks);
+}
+
+RollScene load_scene_string(const std::string& text, const std::string& file, const TankRegistry& tanks) {
+  SceneSection root = SceneSection::load_string(text, file);
+  return parse(root, tanks);
+}
+
+namespace {
+
+RollRunResult integrate(const RollScene& sc, const RollEquation& eq, double t_end, double sample_dt) {
+  std::unique_ptr<TankModel> tank = sc.tank.make();
+  CoupledSettings cs;
+  cs.solver = sc.solver;
+  cs.coupling_interval = sc.coupling_interval;
+  cs.sample_interval = sample_dt;
+  CoupledRoll sim(eq, *tank, cs);
+  return sim.run(t_end, sc.phi0, sc.phi_dot0);
+}
+
+void require_ship(const RollScene& sc) {
+  if (!sc.ship) throw SceneError(sc.file + ": key 'ship': this command needs a ship scene (a ship file to roll)");
+}
+
+}  // namespace
+
+WaveRunResult run_wave(const RollScene& sc, double omega) {
+  require_ship(sc);
+  WaveRunResult r;
+  r.omega = omega;
+  r.coeff = sc.ship->hydro.at(omega, sc.allow_extrapolation);
+  RegularWave wave{omega, sc.steepness, SinSquaredRamp{sc.ramp_periods * 2.0 * M_PI / omega}};
+  RollEquation eq(*sc.ship, r.coeff, wave);
+  const double T = wave.period();
+  r.run = integrate(sc, eq, sc.steady.periods * T, T / sc.samples_per_period);
+  r.steady = steady_amplitude(r.run, T, sc.steady.analysis_periods, sc.steady.periodic_tolerance);
+  if (r.coeff.extrapolated)
+    r.run.warnings.push_back("hydrodynamic coefficients extrapolated beyond the table at " + std::to_string(omega) +
+                             " rad/s");
+  return r;
+}
+
+DecayRunResult run_decay(const RollScene& sc) {
+  require_ship(sc);
+  if (!(sc.decay_duration > 0))
+    throw SceneError(sc.file + ": key 'free_decay.duration': a calm-water run (waves.steepness 0) needs a duration");
+  DecayRunResult r;
+  r.omega_coefficients = sc.decay_omega ? *sc.decay_omega : natural_roll_frequency(*sc.ship);
+  r.coeff = sc.ship->hydro.at(r.omega_coefficients, sc.allow_extrapolation);
+  RegularWave calm{r.omega_coefficients, 0.0, {}};
+  RollEquation eq(*sc.ship, r.coeff, calm);
+  r.run = integrate(sc, eq, sc.decay_duration, calm.period() / sc.samples_per_period);
+  return r;
+}
+
+}  // namespace slosh

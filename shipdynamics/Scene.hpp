@@ -1,0 +1,95 @@
+#pragma once
+// Scenes (YAML): a ship scene for `run` and `sweep`, and a rig scene for
+// `forced` (a ship scene also works there: its roll axis is G). Every key is
+// documented in README.md ("Scene format"). The ship side never knows the
+// concrete tanks: a TankRegistry, filled by the application, builds them by
+// the scene's `tank.model` name.
+
+#include "shipdynamics/CoupledRoll.hpp"
+#include "shipdynamics/ForcedRoll.hpp"
+#include "shipdynamics/OdeSolver.hpp"
+#include "shipdynamics/SceneSection.hpp"
+#include "shipdynamics/Ship.hpp"
+#include "shipdynamics/SteadyState.hpp"
+#include "shipdynamics/TankModel.hpp"
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace slosh {
+
+/// Builds a tank from its scene mapping (model already read) and the site.
+using TankFactory = std::function<std::unique_ptr<TankModel>(SceneSection& tank, const ShipSite& site)>;
+using TankRegistry = std::map<std::string, TankFactory>;
+
+/// The `none` tank (ballast condition); takes no keys besides `model`.
+std::unique_ptr<TankModel> make_no_tank(SceneSection& tank, const ShipSite& site);
+
+/// A tank recipe: the scene mapping and the factory, so that every run gets
+/// a fresh tank in its initial state.
+struct TankSpec {
+  std::string model = "none";
+  YAML::Node node;
+  std::string file;
+  TankFactory factory;
+  ShipSite site;
+  std::unique_ptr<TankModel> make() const;
+};
+
+/// Settings of the steady-state analysis (sweep protocol).
+struct SteadyStateSettings {
+  int periods = 30;               ///< simulated excitation periods per frequency
+  int analysis_periods = 3;       ///< last periods for the amplitude and the periodic test
+  double periodic_tolerance = 0.005;
+};
+
+struct RollScene {
+  std::string file;
+  std::string ship_file;
+  std::shared_ptr<const Ship> ship;
+  TankSpec tank;
+  double steepness = 0.0;           ///< s_w; 0 = calm water (free decay)
+  int ramp_periods = 0;
+  std::optional<double> run_omega;  ///< waves.omega, for `run`
+  std::vector<double> sweep_omegas;
+  SteadyStateSettings steady;
+  int samples_per_period = 64;
+  bool allow_extrapolation = false;
+  double decay_duration = 0.0;         ///< s, free decay only
+  std::optional<double> decay_omega;   ///< coefficients' frequency for free decay; unset = natural
+  double phi0 = 0.0, phi_dot0 = 0.0;   ///< rad, rad/s
+  SolverSettings solver;
+  double coupling_interval = 0.0;      ///< s, 0 = the tank's own
+  std::optional<ForcedRollSettings> forced;  ///< the `forced:` section, if any
+  std::vector<double> forced_omegas;         ///< from forced.omega or forced.period_ratios
+  YAML::Node resolved;                       ///< every value used, defaults included
+};
+
+/// Loads a scene file; throws SceneError naming the file, key and expectation.
+RollScene load_scene(const std::string& path, const TankRegistry& tanks);
+RollScene load_scene_string(const std::string& text, const std::string& file, const TankRegistry& tanks);
+
+/// The result of one frequency of a wave run.
+struct WaveRunResult {
+  double omega = 0.0;
+  HydroCoefficients coeff;
+  RollRunResult run;
+  SteadyAmplitude steady;
+};
+
+/// One wave run at w over scene.steady.periods periods (with the tank the scene names).
+WaveRunResult run_wave(const RollScene& scene, double omega);
+
+/// One free-decay run (steepness 0) over scene.decay_duration.
+struct DecayRunResult {
+  double omega_coefficients = 0.0;
+  HydroCoefficients coeff;
+  RollRunResult run;
+};
+DecayRunResult run_decay(const RollScene& scene);
+
+}  // namespace slosh
