@@ -3,7 +3,15 @@ include(Catch)
 add_executable(slosh_tests
   test_main.cpp
   test_scene_section.cpp
+  ship/test_bad_input.cpp
+  ship/test_forced_roll.cpp
+  ship/test_hydro_gz.cpp
+  ship/test_reference_integration.cpp
+  ship/test_roll_response.cpp
 )
 target_link_libraries(slosh_tests PRIVATE shipdynamics multimodal solver Catch2::Catch2)
-target_compile_definitions(slosh_tests PRIVATE SLOSH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(slosh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(slosh_tests PRIVATE GSL::gsl)
+target_compile_definitions(slosh_tests PRIVATE SLOSH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SLOSH_EXE="$<TARGET_FILE:slosh>")
+add_dependencies(slosh_tests slosh)
 catch_discover_tests(slosh_tests)

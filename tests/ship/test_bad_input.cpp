@@ -1,0 +1,116 @@
+// Every bad-input case of the scene format: the error names the file, the key
+// (and line) and what was expected; the command exits non-zero and writes no
+// result file.
+
+#include <catch2/catch.hpp>
+
+#include "TestShips.hpp"
+#include "shipdynamics/Scene.hpp"
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+
+using namespace slosh;
+
+namespace {
+
+const TankRegistry kTanks = {{"none", make_no_tank}};
+
+std::string scene_with(const std::string& extra_or_replacement, bool replace_waves = false) {
+  std::string ship = test::data("ships/reference_barge.yaml");
+  std::string s = "ship: " + ship + "\n";
+  if (!replace_waves) s += "waves:\n  steepness: 7.35e-3\n";
+  s += extra_or_replacement;
+  return s;
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    load_scene_string(text, "scene.yaml", kTanks);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("MisspelledKeyIsRefusedWithFileLineAndKey", "[scene][bad-input]") {
+  const std::string e = error_of(scene_with("sweep:\n  omega: [5.0]\n  period: 30\n"));
+  CHECK_THAT(e, Catch::Contains("scene.yaml:6") && Catch::Contains("'sweep.period'") && Catch::Contains("unknown key"));
+}
+
+TEST_CASE("WrongTypeIsRefusedNamingTheExpectedType", "[scene][bad-input]") {
+  const std::string e = error_of(scene_with("sweep:\n  omega: 5.0\n"));
+  CHECK_THAT(e, Catch::Contains("'sweep.omega'") && Catch::Contains("list of numbers"));
+  const std::string e2 = error_of(scene_with("sweep:\n  omega: [5.0]\n  periods: thirty\n"));
+  CHECK_THAT(e2, Catch::Contains("'sweep.periods'") && Catch::Contains("integer") && Catch::Contains("thirty"));
+}
+
+TEST_CASE("OutOfRangeValueIsRefusedNamingTheRange", "[scene][bad-input]") {
+  const std::string e = error_of(scene_with("waves:\n  steepness: 0.5\n", true));
+  CHECK_THAT(e, Catch::Contains("scene.yaml:3") && Catch::Contains("'waves.steepness'") && Catch::Contains("[0, 0.2]"));
+  const std::string e2 = error_of(scene_with("solver:\n  rtol: -1\n"));
+  CHECK_THAT(e2, Catch::Contains("'solver.rtol'"));
+  const std::string e3 = error_of(scene_with("tank:\n  model: multimodel\n"));
+  CHECK_THAT(e3, Catch::Contains("'tank.model'") && Catch::Contains("expected one of none"));
+}
+
+TEST_CASE("MissingFilesAreRefusedNamingTheFile", "[scene][bad-input]") {
+  CHECK_THAT(error_of("ship: /nonexistent/ship.yaml\n"),
+             Catch::Contains("'ship'") && Catch::Contains("/nonexistent/ship.yaml"));
+  try {
+    load_scene("/nonexistent/scene.yaml", kTanks);
+    FAIL("a missing scene was accepted");
+  } catch (const SceneError& e) {
+    CHECK_THAT(std::string(e.what()), Catch::Contains("/nonexistent/scene.yaml") && Catch::Contains("cannot open"));
+  }
+  CHECK_THAT(error_of("ship: [1, 2\n"), Catch::Contains("not valid YAML"));
+}
+
+TEST_CASE("BadShipAndTableFilesAreRefusedNamingTheirKeys", "[scene][bad-input]") {
+  char dir[] = "/tmp/slosh-bad-XXXXXX";
+  REQUIRE(mkdtemp(dir));
+  const std::string d = dir;
+  std::ofstream(d + "/table.csv") << "omega,A44,B44,alpha0\n4.0,0.3,0.1,0.5\n5.0,zero,0.1,0.5\n6.0,0.3,0.1,0.5\n";
+  std::ofstream(d + "/ship.yaml") << "name: x\nlength: 2\nbreadth: 0.3\ndepth: 0.14\ndraft: 0.2\nKG: 0.07\n"
+                                     "GM: 0.1\nroll_inertia: 1\nquadratic_damping: 0\ngz: {model: wall_sided}\n"
+                                     "hydro_table: table.csv\n";
+  const std::string e = error_of("ship: " + d + "/ship.yaml\n");
+  CHECK_THAT(e, Catch::Contains("ship.yaml:5") && Catch::Contains("'draft'"));  // draft above the hull depth
+  std::ofstream(d + "/ship.yaml") << "name: x\nlength: 2\nbreadth: 0.3\ndepth: 0.14\ndraft: 0.07\nKG: 0.07\n"
+                                     "GM: 0.1\nroll_inertia: 1\nquadratic_damping: 0\ngz: {model: wall_sided}\n"
+                                     "hydro_table: table.csv\n";
+  CHECK_THAT(error_of("ship: " + d + "/ship.yaml\n"), Catch::Contains("table.csv:3") && Catch::Contains("'zero'"));
+}
+
+TEST_CASE("CommandExitsNonZeroAndWritesNoResultOnBadInput", "[scene][bad-input][cli]") {
+  char dir[] = "/tmp/slosh-cli-XXXXXX";
+  REQUIRE(mkdtemp(dir));
+  const std::string d = dir;
+  std::ofstream(d + "/scene.yaml") << scene_with("sweep:\n  omega: [5.0, 6.0]\n  periodss: 3\n");
+  const std::string cmd = std::string(SLOSH_EXE) + " sweep " + d + "/scene.yaml --out " + d + "/out 2>" + d + "/err";
+  const int status = std::system(cmd.c_str());
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 3);
+  struct stat st;
+  CHECK(stat((d + "/out/sweep.csv").c_str(), &st) != 0);
+  CHECK(stat((d + "/out/sweep.h5").c_str(), &st) != 0);
+  std::ifstream err(d + "/err");
+  const std::string msg((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+  CHECK_THAT(msg, Catch::Contains("scene.yaml:6") && Catch::Contains("'sweep.periodss'"));
+
+  // A frequency outside the table is refused before anything is written.
+  const std::string cmd2 = std::string(SLOSH_EXE) + " sweep " + test::data("scenes/barge_ballast.yaml") +
+                           " --omega 3.0 --out " + d + "/out2 2>/dev/null";
+  const int s2 = std::system(cmd2.c_str());
+  CHECK(WEXITSTATUS(s2) == 3);
+  CHECK(stat((d + "/out2/sweep.csv").c_str(), &st) != 0);
+  // An unknown option is a command-line error.
+  const int s3 = std::system((std::string(SLOSH_EXE) + " run x.yaml --omgea 3 2>/dev/null").c_str());
+  CHECK(WEXITSTATUS(s3) == 2);
+}

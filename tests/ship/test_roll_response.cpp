@@ -1,0 +1,182 @@
+#include <catch2/catch.hpp>
+
+#include "TestShips.hpp"
+#include "shipdynamics/CoupledRoll.hpp"
+#include "shipdynamics/RollEquation.hpp"
+#include "shipdynamics/SteadyState.hpp"
+
+#include <cmath>
+#include <complex>
+
+using namespace slosh;
+
+namespace {
+
+RollRunResult simulate(const RollEquation& eq, TankModel& tank, double t_end, double phi0, double rtol = 1e-11,
+                       double dt = 0.01) {
+  CoupledSettings cs;
+  cs.solver.rtol = rtol;
+  cs.solver.atol = rtol * 1e-3;
+  cs.sample_interval = dt;
+  CoupledRoll sim(eq, tank, cs);
+  return sim.run(t_end, phi0, 0.0);
+}
+
+/// Times and values of the maxima (phi > 0 extrema).
+std::vector<RollExtremum> maxima(const RollRunResult& r) {
+  std::vector<RollExtremum> m;
+  for (const auto& e : r.extrema)
+    if (e.phi > 0) m.push_back(e);
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("UndampedSmallRollOscillatesAtTheNaturalPeriod", "[ship][roll]") {
+  const Ship s = test::barge(0.0);
+  const HydroCoefficients c{0.37, 0.0, 0.0, false};
+  const RollEquation eq(s, c, RegularWave{1.0, 0.0, {}});
+  NoTank none;
+  const RollRunResult r = simulate(eq, none, 20.0, 1e-4);
+  const auto m = maxima(r);
+  REQUIRE(m.size() > 10);
+  const double period = (m.back().t - m.front().t) / (m.size() - 1);
+  const double w0 = std::sqrt(s.displacement_weight() * s.GM / (s.roll_inertia + c.A44));
+  CHECK(period == Approx(2 * M_PI / w0).epsilon(1e-6));
+}
+
+TEST_CASE("LinearDampingGivesTheAnalyticLogarithmicDecrement", "[ship][roll]") {
+  const Ship s = test::barge(0.0);
+  const HydroCoefficients c{0.37, 0.25, 0.0, false};
+  const RollEquation eq(s, c, RegularWave{1.0, 0.0, {}});
+  NoTank none;
+  const RollRunResult r = simulate(eq, none, 8.0, 1e-4);
+  const auto m = maxima(r);
+  REQUIRE(m.size() > 5);
+  const double I = s.roll_inertia + c.A44, C = s.displacement_weight() * s.GM;
+  const double zeta = c.B44 / (2 * std::sqrt(C * I));
+  const double delta = 2 * M_PI * zeta / std::sqrt(1 - zeta * zeta);
+  for (std::size_t k = 1; k < m.size(); ++k) CHECK(std::log(m[k - 1].phi / m[k].phi) == Approx(delta).epsilon(1e-6));
+}
+
+TEST_CASE("LinearForcedRollReachesTheFrequencyResponseAmplitude", "[ship][roll]") {
+  const Ship s = test::linear_barge();
+  for (double w : {5.76, 6.52, 7.68}) {
+    const HydroCoefficients c = s.hydro.at(w);
+    const RegularWave wave{w, 7.35e-3, {}};
+    const RollEquation eq(s, c, wave);
+    NoTank none;
+    const double T = wave.period();
+    const RollRunResult r = simulate(eq, none, 200 * T, 0.0, 1e-11, T / 64);
+    const SteadyAmplitude a = steady_amplitude(r, T, 3, 0.005);
+    const double C = s.displacement_weight() * s.GM, I = s.roll_inertia + c.A44;
+    const double expected = eq.wave_moment_amplitude() / std::abs(std::complex<double>(C - I * w * w, c.B44 * w));
+    CHECK(a.amplitude == Approx(expected).epsilon(1e-4));
+    CHECK(a.periodic);
+  }
+}
+
+TEST_CASE("IntegratorErrorFallsWithToleranceAndStaysNearIt", "[ship][roll][solver]") {
+  // Global error of phi over the last 3 of 30 periods (at the stop times,
+  // where the values are the solver's own, not interpolated), relative to the
+  // roll amplitude, against a run at rtol 1e-13.
+  const Ship s = test::barge();
+  const double w = 6.14;
+  const RegularWave wave{w, 7.35e-3, {}};
+  const RollEquation eq(s, s.hydro.at(w), wave);
+  const double T = wave.period();
+  auto phi = [&](OdeMethod m, double rtol) {
+    NoTank none;
+    CoupledSettings cs;
+    cs.solver.method = m;
+    cs.solver.rtol = rtol;
+    cs.solver.atol = rtol * 1e-2;
+    cs.sample_interval = T / 16;
+    CoupledRoll sim(eq, none, cs);
+    return sim.run(30 * T, 0.0, 0.0).history.column("phi");
+  };
+  for (OdeMethod m : {OdeMethod::CvodeAdams, OdeMethod::CvodeBdf, OdeMethod::ArkodeVerner8}) {
+    INFO("method " << ode_method_name(m));
+    const std::vector<double> ref = phi(m, 1e-13);
+    double amp = 0;
+    for (std::size_t i = ref.size() - 48; i < ref.size(); ++i) amp = std::max(amp, std::abs(ref[i]));
+    // The default (CVODE Adams) falls monotonically and stays within a factor
+    // 100 of rtol; BDF and Verner 8 are held to a factor 1000 and to a fall of
+    // at least two decades over the four.
+    const bool strict = m == SolverSettings{}.method;
+    double previous = 1.0, first = 0.0;
+    for (double rtol : {1e-6, 1e-7, 1e-8, 1e-9, 1e-10}) {
+      const std::vector<double> p = phi(m, rtol);
+      double err = 0;
+      for (std::size_t i = ref.size() - 48; i < ref.size(); ++i) err = std::max(err, std::abs(p[i] - ref[i]) / amp);
+      INFO("rtol " << rtol << " error " << err);
+      if (first == 0.0) first = err;
+      if (strict) CHECK(err < previous);
+      CHECK(err < (strict ? 100 : 1000) * rtol);
+      previous = err;
+    }
+    CHECK(previous < first / 100);
+  }
+}
+
+TEST_CASE("DefaultToleranceReachesOneInAMillionInRollAmplitude", "[ship][roll][solver]") {
+  const Ship s = test::barge();
+  const double w = 6.52;
+  const RegularWave wave{w, 7.35e-3, {}};
+  const RollEquation eq(s, s.hydro.at(w), wave);
+  const double T = wave.period();
+  auto amplitude = [&](double rtol, double atol) {
+    NoTank none;
+    CoupledSettings cs;
+    cs.solver.rtol = rtol;
+    cs.solver.atol = atol;
+    cs.sample_interval = T / 64;
+    CoupledRoll sim(eq, none, cs);
+    return steady_amplitude(sim.run(30 * T, 0.0, 0.0), T, 3, 0.005).amplitude;
+  };
+  const SolverSettings defaults;
+  const double ref = amplitude(1e-13, 1e-15);
+  CHECK(std::abs(amplitude(defaults.rtol, defaults.atol) - ref) / ref < 1e-6);
+}
+
+TEST_CASE("HeavyFrozenLiquidStaysStableInTheStaggeredCoupling", "[ship][coupling]") {
+  // A rigid liquid of inertia I_l only lowers the natural frequency:
+  // w = sqrt(C / (J + A44 + I_l)). With I_l five times the ship's inertia an
+  // explicit coupling would blow up; the implicit inertia keeps it exact.
+  const Ship s = test::barge(0.0);
+  const HydroCoefficients c{0.37, 0.0, 0.0, false};
+  const RollEquation eq(s, c, RegularWave{1.0, 0.0, {}});
+  const double Il = 5.0 * eq.inertia();
+  test::FrozenLiquidTank tank(Il, 0.002);
+  const RollRunResult r = simulate(eq, tank, 30.0, 1e-3);
+  const auto m = maxima(r);
+  REQUIRE(m.size() > 5);
+  CHECK(r.coupling_steps > 10000);
+  const double period = (m.back().t - m.front().t) / (m.size() - 1);
+  const double w = std::sqrt(s.displacement_weight() * s.GM / (eq.inertia() + Il));
+  CHECK(period == Approx(2 * M_PI / w).epsilon(1e-6));
+  CHECK(std::abs(m.back().phi) == Approx(1e-3).epsilon(1e-6));  // no growth, no decay
+}
+
+TEST_CASE("OdeTankCouplingGivesTheTwoDegreeOfFreedomResponse", "[ship][coupling]") {
+  // Roll + one linear liquid mode, forced by the wave: the steady roll equals
+  // the solution of the 2x2 frequency-domain system
+  //   [C - (I_s + I_l) w^2 + i B w , -c w^2        ] [phi]   [M_w]
+  //   [-c w^2                       , k - m w^2 + i d w] [q] = [0  ]
+  // with a liquid inertia three times the ship's (implicit coupling).
+  const Ship s = test::linear_barge();
+  const double w = 6.14;
+  const HydroCoefficients hc = s.hydro.at(w);
+  const RegularWave wave{w, 7.35e-3, {}};
+  const RollEquation eq(s, hc, wave);
+  const double Il = 3.0 * eq.inertia(), cc = 0.4, m = 1.0, k = 11.0 * 11.0, d = 2 * 0.05 * std::sqrt(k * m);
+  test::OneModeTank tank(Il, cc, m, k, d);
+  const double T = wave.period();
+  const RollRunResult r = simulate(eq, tank, 300 * T, 0.0, 1e-11, T / 64);
+  const SteadyAmplitude a = steady_amplitude(r, T, 3, 0.005);
+  using cd = std::complex<double>;
+  const double C = s.displacement_weight() * s.GM;
+  const cd a11(C - (eq.inertia() + Il) * w * w, hc.B44 * w), a12 = -cc * w * w, a22(k - m * w * w, d * w);
+  const cd phi = eq.wave_moment_amplitude() * a22 / (a11 * a22 - a12 * a12);
+  CHECK(a.amplitude == Approx(std::abs(phi)).epsilon(1e-4));
+}
