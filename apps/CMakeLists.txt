@@ -8,7 +8,8 @@ add_library(slosh_app STATIC
   SweepCommand.cpp
   TankRegistry.cpp
 )
-target_link_libraries(slosh_app PUBLIC shipdynamics multimodal solver)
+target_link_libraries(slosh_app PUBLIC shipdynamics multimodal solver ${HDF5_C_LIBRARIES})
+target_include_directories(slosh_app PUBLIC ${HDF5_C_INCLUDE_DIRS})
 
 add_executable(slosh main.cpp)
 target_link_libraries(slosh PRIVATE slosh_app)

@@ -41,7 +41,7 @@ void AtomicFile::commit() {
 
 std::string num(double v) {
   char b[64];
-  std::snprintf(b, sizeof b, "%.12g", v);
+  std::snprintf(b, sizeof b, "%.12g", v + 0.0);  // + 0.0: "0", never "-0"
   return b;
 }
 

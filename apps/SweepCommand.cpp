@@ -1,5 +1,8 @@
 #include "apps/Commands.hpp"
 #include "apps/ResultFiles.hpp"
+#include "shipdynamics/Sweep.hpp"
+
+#include <thread>
 
 #include <chrono>
 #include <cmath>
@@ -9,13 +12,15 @@ namespace slosh::app {
 
 namespace {
 const char* kHelp =
-    "usage: slosh sweep SCENE [--omega W1,W2,...] [--periods N] [--out DIR]\n"
+    "usage: slosh sweep SCENE [--omega W1,W2,...] [--periods N] [--jobs J] [--out DIR]\n"
     "For each wave frequency (--omega, else sweep.omega) runs N excitation\n"
     "periods (--periods, else sweep.periods, default 30) and reports the steady\n"
     "roll amplitude: max |phi| over the last sweep.analysis_periods (3) periods,\n"
     "from the extrema located on the integrator's dense output. `periodic` is 1\n"
     "when the per-period amplitudes of those periods agree within\n"
-    "sweep.periodic_tolerance (0.5 %).\n"
+    "sweep.periodic_tolerance (0.5 %). With sweep.early_stop a frequency stops\n"
+    "once that holds (never before sweep.min_periods). Frequencies run on J\n"
+    "threads (--jobs, else sweep.jobs, 0 = one per core); results do not depend on J.\n"
     "Writes DIR/sweep.csv (omega [rad/s], roll_amplitude_deg, periodic, ...) and\n"
     "DIR/sweep.h5 (every time series). DIR defaults to ./out.\n";
 }
@@ -23,7 +28,7 @@ const char* kHelp =
 int cmd_sweep(const Args& a) {
   if (a.help()) return std::fputs(kHelp, stdout), kOk;
   return guarded("sweep", [&] {
-    a.allow({"omega", "periods", "out"});
+    a.allow({"omega", "periods", "jobs", "out"});
     RollScene sc = load(a.scene());
     if (auto p = a.number("periods", 1, 1e6)) {
       sc.steady.periods = static_cast<int>(*p);
@@ -35,24 +40,31 @@ int cmd_sweep(const Args& a) {
     if (!(sc.steepness > 0)) throw SceneError(sc.file + ": key 'waves.steepness': a sweep needs waves (steepness > 0)");
     for (double w : omegas) sc.ship->hydro.at(w, sc.allow_extrapolation);  // refuse before running anything
 
+    int jobs = static_cast<int>(a.number("jobs", 0, 1024).value_or(sc.jobs));
+    if (jobs == 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+
+    std::size_t done = 0;
+    const std::vector<SweepPoint> points = run_sweep(sc, omegas, jobs, [&](std::size_t, const SweepPoint& p) {
+      const WaveRunResult& r = p.result;
+      std::fprintf(stderr, "sweep %zu/%zu: omega %.4g rad/s, roll %.5g deg, periodic %d, %d periods (%.2f s)\n",
+                   ++done, omegas.size(), r.omega, r.steady.amplitude * 180 / M_PI, r.steady.periodic ? 1 : 0,
+                   r.periods_run, p.wall_s);
+    });
     CsvTable csv;
-    csv.header = {"omega", "roll_amplitude_deg", "periodic", "period_spread", "A44", "B44", "alpha0",
-                  "hydro_extrapolated", "steps", "rhs_evals", "error_test_failures", "wall_s"};
+    csv.header = {"omega", "roll_amplitude_deg", "periodic", "period_spread", "periods_run", "stopped_early",
+                  "A44", "B44", "alpha0", "hydro_extrapolated", "steps", "rhs_evals", "error_test_failures",
+                  "wall_s"};
     std::vector<WaveRunResult> results;
     std::vector<double> walls;
-    for (std::size_t i = 0; i < omegas.size(); ++i) {
-      const auto t0 = std::chrono::steady_clock::now();
-      results.push_back(run_wave(sc, omegas[i]));
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      walls.push_back(wall);
-      const WaveRunResult& r = results.back();
-      std::fprintf(stderr, "sweep %zu/%zu: omega %.4g rad/s, roll %.5g deg, periodic %d (%.2f s)\n", i + 1,
-                   omegas.size(), r.omega, r.steady.amplitude * 180 / M_PI, r.steady.periodic ? 1 : 0, wall);
+    for (const SweepPoint& p : points) {
+      const WaveRunResult& r = p.result;
+      results.push_back(r);
+      walls.push_back(p.wall_s);
       csv.add({num(r.omega), num(r.steady.amplitude * 180 / M_PI), r.steady.periodic ? "1" : "0",
-               num(r.steady.spread), num(r.coeff.A44), num(r.coeff.B44), num(r.coeff.alpha0),
-               r.coeff.extrapolated ? "1" : "0", std::to_string(r.run.stats.steps),
-               std::to_string(r.run.stats.rhs_evals), std::to_string(r.run.stats.error_test_failures),
-               num(wall)});
+               num(r.steady.spread), std::to_string(r.periods_run), r.run.stopped_early ? "1" : "0",
+               num(r.coeff.A44), num(r.coeff.B44), num(r.coeff.alpha0), r.coeff.extrapolated ? "1" : "0",
+               std::to_string(r.run.stats.steps), std::to_string(r.run.stats.rhs_evals),
+               std::to_string(r.run.stats.error_test_failures), num(p.wall_s)});
     }
 
     const std::string dir = a.out_dir();
@@ -65,6 +77,8 @@ int cmd_sweep(const Args& a) {
       w.attribute(w.root(), "periodic_tolerance", sc.steady.periodic_tolerance);
       w.attribute(w.root(), "analysis_periods", static_cast<long>(sc.steady.analysis_periods));
       w.attribute(w.root(), "periods", static_cast<long>(sc.steady.periods));
+      w.attribute(w.root(), "early_stop", static_cast<long>(sc.steady.early_stop));
+      w.attribute(w.root(), "min_periods", static_cast<long>(sc.steady.min_periods));
       std::vector<double> om, amp;
       for (std::size_t i = 0; i < results.size(); ++i) {
         const WaveRunResult& r = results[i];
@@ -77,6 +91,9 @@ int cmd_sweep(const Args& a) {
         w.attribute(g, "roll_amplitude", r.steady.amplitude);
         w.attribute(g, "periodic", static_cast<long>(r.steady.periodic));
         w.attribute(g, "period_spread", r.steady.spread);
+        w.attribute(g, "periods_run", static_cast<long>(r.periods_run));
+        w.attribute(g, "stopped_early", static_cast<long>(r.run.stopped_early));
+        w.attribute(g, "stop_reason", r.stop_reason);
         w.attribute(g, "hydro_extrapolated", static_cast<long>(r.coeff.extrapolated));
         std::string warn;
         for (const auto& s : r.run.warnings) warn += s + "\n";

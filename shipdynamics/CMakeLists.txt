@@ -11,12 +11,13 @@ add_library(shipdynamics
   SceneSection.cpp
   Ship.cpp
   SteadyState.cpp
+  Sweep.cpp
   TankModel.cpp
 )
 target_include_directories(shipdynamics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shipdynamics PUBLIC
   Eigen3::Eigen yaml-cpp GSL::gsl
   SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
-  SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunnonlinsolfixedpoint_shared
-  ${HDF5_C_LIBRARIES})
-target_include_directories(shipdynamics PUBLIC ${HDF5_C_INCLUDE_DIRS})
+  SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunnonlinsolfixedpoint_shared)
+find_package(Threads REQUIRED)
+target_link_libraries(shipdynamics PUBLIC Threads::Threads)

@@ -41,10 +41,16 @@ struct RollExtremum {
   double phi = 0.0;  ///< rad
 };
 
+struct RollRunResult;
+
 struct CoupledSettings {
   SolverSettings solver;
   double coupling_interval = 0.0;  ///< s; 0 = the tank's own (sub-stepped tanks only)
   double sample_interval = 0.0;    ///< s, spacing of the history rows (> 0)
+  /// Early stop: every check_every samples (e.g. once per excitation period)
+  /// the run so far is passed to stop(); returning true ends the run there.
+  int check_every = 0;
+  std::function<bool(const RollRunResult&)> stop;
 };
 
 struct RollRunResult {
@@ -52,6 +58,7 @@ struct RollRunResult {
   std::vector<RollExtremum> extrema;  ///< every root of phi' found, in time order
   SolverStats stats;
   double t_end = 0.0;
+  bool stopped_early = false;  ///< stop() ended the run before t_end
   long coupling_steps = 0;  ///< advance() calls of a sub-stepped tank
   double tank_seconds = 0.0;
   std::vector<std::string> warnings;

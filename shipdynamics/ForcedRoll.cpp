@@ -29,9 +29,9 @@ FirstHarmonic first_harmonic(const std::vector<double>& t, const std::vector<dou
   b *= 2.0 / n;
   FirstHarmonic h;
   h.in_phase = a;
-  h.quadrature = -b;
+  h.quadrature = -b + 0.0;  // + 0.0: no "-0" in the tables
   h.amplitude = std::hypot(a, b);
-  h.phase_lag = std::atan2(-b, a);
+  h.phase_lag = h.amplitude > 0 ? std::atan2(-b, a) : 0.0;
   if (h.phase_lag <= -M_PI) h.phase_lag += 2.0 * M_PI;
   return h;
 }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 
 namespace slosh {
@@ -14,8 +15,12 @@ std::unique_ptr<TankModel> make_no_tank(SceneSection& tank, const ShipSite&) {
 }
 
 std::unique_ptr<TankModel> TankSpec::make() const {
+  // Parallel sweeps build tanks concurrently; yaml-cpp nodes are not
+  // guaranteed safe to read from several threads, so builds take turns.
+  static std::mutex building;
+  std::lock_guard<std::mutex> lock(building);
   SceneSection s(node, file, "tank");
-  s.choice("model", {model});
+  s.choice("model", {model}, model);
   return factory(s, site);
 }
 
@@ -79,6 +84,10 @@ RollScene parse(SceneSection& root, const TankRegistry& tanks) {
     sc.steady.periods = sw.integer("periods", 30, Range::between(1, 100000));
     sc.steady.analysis_periods = sw.integer("analysis_periods", 3, Range::between(1, sc.steady.periods));
     sc.steady.periodic_tolerance = sw.number("periodic_tolerance", 0.005, Range{0.0, 1.0, true, false}, "relative");
+    sc.steady.early_stop = sw.flag("early_stop", false);
+    sc.jobs = sw.integer("jobs", 0, Range::between(0, 1024));
+    sc.steady.min_periods = sw.integer("min_periods", std::min(10, sc.steady.periods),
+                                       Range::between(sc.steady.analysis_periods, sc.steady.periods));
     sw.finish();
   }
   if (root.has("free_decay")) {
@@ -140,9 +149,9 @@ RollScene load_scene_string(const std::string& text, const std::string& file, co
 
 namespace {
 
-RollRunResult integrate(const RollScene& sc, const RollEquation& eq, double t_end, double sample_dt) {
+RollRunResult integrate(const RollScene& sc, const RollEquation& eq, double t_end, double sample_dt,
+                        CoupledSettings cs = {}) {
   std::unique_ptr<TankModel> tank = sc.tank.make();
-  CoupledSettings cs;
   cs.solver = sc.solver;
   cs.coupling_interval = sc.coupling_interval;
   cs.sample_interval = sample_dt;
@@ -164,8 +173,27 @@ WaveRunResult run_wave(const RollScene& sc, double omega) {
   RegularWave wave{omega, sc.steepness, SinSquaredRamp{sc.ramp_periods * 2.0 * M_PI / omega}};
   RollEquation eq(*sc.ship, r.coeff, wave);
   const double T = wave.period();
-  r.run = integrate(sc, eq, sc.steady.periods * T, T / sc.samples_per_period);
-  r.steady = steady_amplitude(r.run, T, sc.steady.analysis_periods, sc.steady.periodic_tolerance);
+  const SteadyStateSettings& st = sc.steady;
+  CoupledSettings cs;
+  if (st.early_stop) {
+    // Checked once per excitation period, from min_periods on.
+    cs.check_every = sc.samples_per_period;
+    cs.stop = [&](const RollRunResult& partial) {
+      if (partial.t_end < st.min_periods * T * (1 - 1e-9)) return false;
+      return steady_amplitude(partial, T, st.analysis_periods, st.periodic_tolerance).periodic;
+    };
+  }
+  r.run = integrate(sc, eq, st.periods * T, T / sc.samples_per_period, cs);
+  r.steady = steady_amplitude(r.run, T, st.analysis_periods, st.periodic_tolerance);
+  r.periods_run = static_cast<int>(std::lround(r.run.t_end / T));
+  char why[200];
+  if (r.run.stopped_early)
+    std::snprintf(why, sizeof why, "periodic after %d periods: last %d per-period amplitudes within %g", r.periods_run,
+                  st.analysis_periods, st.periodic_tolerance);
+  else
+    std::snprintf(why, sizeof why, "ran the full %d periods; %s", r.periods_run,
+                  r.steady.periodic ? "periodic" : "not periodic within the tolerance");
+  r.stop_reason = why;
   if (r.coeff.extrapolated)
     r.run.warnings.push_back("hydrodynamic coefficients extrapolated beyond the table at " + std::to_string(omega) +
                              " rad/s");

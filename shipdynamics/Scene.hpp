@@ -42,7 +42,9 @@ struct TankSpec {
 
 /// Settings of the steady-state analysis (sweep protocol).
 struct SteadyStateSettings {
-  int periods = 30;               ///< simulated excitation periods per frequency
+  int periods = 30;               ///< simulated excitation periods per frequency (the most, with early_stop)
+  bool early_stop = false;        ///< stop once the last analysis_periods repeat within the tolerance
+  int min_periods = 10;           ///< never stop before this many periods
   int analysis_periods = 3;       ///< last periods for the amplitude and the periodic test
   double periodic_tolerance = 0.005;
 };
@@ -57,6 +59,7 @@ struct RollScene {
   std::optional<double> run_omega;  ///< waves.omega, for `run`
   std::vector<double> sweep_omegas;
   SteadyStateSettings steady;
+  int jobs = 0;                     ///< sweep.jobs: frequencies run at once; 0 = one per core
   int samples_per_period = 64;
   bool allow_extrapolation = false;
   double decay_duration = 0.0;         ///< s, free decay only
@@ -79,6 +82,8 @@ struct WaveRunResult {
   HydroCoefficients coeff;
   RollRunResult run;
   SteadyAmplitude steady;
+  int periods_run = 0;        ///< excitation periods simulated
+  std::string stop_reason;    ///< why the run ended where it did
 };
 
 /// One wave run at w over scene.steady.periods periods (with the tank the scene names).

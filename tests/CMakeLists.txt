@@ -8,6 +8,7 @@ add_executable(slosh_tests
   ship/test_hydro_gz.cpp
   ship/test_reference_integration.cpp
   ship/test_roll_response.cpp
+  ship/test_sweep.cpp
 )
 target_link_libraries(slosh_tests PRIVATE shipdynamics multimodal solver Catch2::Catch2)
 target_include_directories(slosh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
