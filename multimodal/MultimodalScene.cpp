@@ -1,0 +1,61 @@
+#include "multimodal/MultimodalScene.hpp"
+
+#include "multimodal/MultimodalTank.hpp"
+
+namespace slosh {
+
+using namespace multimodal;
+
+std::unique_ptr<TankModel> make_multimodal_tank(SceneSection& tank, const ShipSite& site) {
+  MultimodalTankParameters p;
+  p.section.breadth = tank.number("breadth", Range::positive(), "m");
+  p.length = tank.number("length", Range::positive(), "m");
+  p.section.depth = tank.number("depth", Range::positive(), "m");
+  p.height = tank.number("height", {p.section.depth, 1e300, true, false}, "m");
+  const double bottom_z = tank.number("bottom_z", site.on_ship ? -p.section.depth / 2.0 : 0.0, Range(), "m");
+  p.modes = tank.integer("modes", 11, Range::between(3, 40));
+  p.formulation = tank.choice("formulation", {"asymptotic", "exact"}, "asymptotic") == "exact"
+                      ? Formulation::exact
+                      : Formulation::asymptotic;
+  p.section.rho = tank.number("liquid_density", site.rho, Range::positive(), "kg/m^3");
+  p.section.g = site.g;
+  p.force_invalid = tank.flag("force_invalid", false);
+  p.axis_offset = bottom_z + p.section.depth;  // O: centre of the calm free surface
+
+  if (site.on_ship && site.deck_z > site.keel_z) {
+    const double tol = 1e-9;
+    if (bottom_z < site.keel_z - tol)
+      tank.fail("bottom_z", "the tank bottom (" + std::to_string(bottom_z) + " m) lies below the keel (" +
+                                std::to_string(site.keel_z) + " m above G)");
+    if (bottom_z + p.height > site.deck_z + tol)
+      tank.fail("height", "the tank roof (" + std::to_string(bottom_z + p.height) + " m above G) lies above the deck (" +
+                              std::to_string(site.deck_z) + " m)");
+  }
+
+  const ModalCoefficients coef(p.section, p.modes);
+  if (tank.has("damping")) {
+    SceneSection d = tank.section("damping");
+    const bool by_nu = d.has("viscosity"), by_ratio = d.has("ratios");
+    if (by_nu == by_ratio) d.fail("viscosity", "expected exactly one of 'viscosity' (m^2/s) or 'ratios' (one per mode)");
+    if (by_nu) {
+      const double nu = d.number("viscosity", Range::positive(), "m^2/s");
+      p.damping_ratios = ModalDamping::from_viscosity(coef, nu, p.length).ratios();
+    } else {
+      auto r = d.numbers("ratios", Range::between(0.0, 1.0), "");
+      if (static_cast<int>(r.size()) != p.modes)
+        d.fail("ratios", "expected one damping ratio per mode (" + std::to_string(p.modes) + "), got " +
+                             std::to_string(r.size()));
+      p.damping_ratios = r;
+    }
+    d.finish();
+  }
+  tank.finish();
+
+  try {
+    return std::make_unique<MultimodalTank>(p);
+  } catch (const TankModelError& e) {
+    throw TankModelError(tank.where("depth") + ": " + e.what());
+  }
+}
+
+}  // namespace slosh
