@@ -8,6 +8,9 @@ add_executable(slosh_tests
   multimodal/test_multimodal_static.cpp
   multimodal/test_multimodal_free.cpp
   multimodal/test_multimodal_energy.cpp
+  multimodal/test_multimodal_forced.cpp
+  multimodal/test_multimodal_guard.cpp
+  multimodal/test_multimodal_alloc.cpp
 )
 target_link_libraries(slosh_tests PRIVATE shipdynamics multimodal solver Catch2::Catch2)
 target_compile_definitions(slosh_tests PRIVATE SLOSH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
