@@ -1,10 +1,12 @@
 #include "apps/Commands.hpp"
+#include "multimodal/MultimodalScene.hpp"
 
 namespace slosh::app {
 
 const TankRegistry& tank_registry() {
   static const TankRegistry r = {
       {"none", make_no_tank},
+      {"multimodal", make_multimodal_tank},
   };
   return r;
 }

@@ -9,6 +9,14 @@ add_executable(slosh_tests
   ship/test_reference_integration.cpp
   ship/test_roll_response.cpp
   ship/test_sweep.cpp
+  multimodal/test_multimodal_linear.cpp
+  multimodal/test_multimodal_coefficients.cpp
+  multimodal/test_multimodal_static.cpp
+  multimodal/test_multimodal_free.cpp
+  multimodal/test_multimodal_energy.cpp
+  multimodal/test_multimodal_forced.cpp
+  multimodal/test_multimodal_guard.cpp
+  multimodal/test_multimodal_alloc.cpp
 )
 target_link_libraries(slosh_tests PRIVATE shipdynamics multimodal solver Catch2::Catch2)
 target_include_directories(slosh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
