@@ -27,12 +27,18 @@ Args::Args(int argc, char** argv) {
 }
 
 void Args::allow(const std::vector<std::string>& names) const {
+  allow_many(names, 1);
+  if (positional_.size() != 1) throw UsageError("expected exactly one SCENE file");
+}
+
+void Args::allow_many(const std::vector<std::string>& names, std::size_t min_positional) const {
   for (const auto& kv : opts_) {
     bool ok = false;
     for (const auto& n : names) ok = ok || n == kv.first;
     if (!ok) throw UsageError("unknown option --" + kv.first);
   }
-  if (positional_.size() != 1) throw UsageError("expected exactly one SCENE file");
+  if (positional_.size() < min_positional)
+    throw UsageError("expected at least " + std::to_string(min_positional) + " SCENE file(s)");
 }
 
 const std::string& Args::scene() const { return positional_.at(0); }
@@ -97,7 +103,8 @@ RollScene load(const std::string& path) {
   } catch (const SceneError&) {
     throw;
   } catch (const TankModelError& e) {
-    throw SceneError(path + ": key 'tank': " + e.what());
+    const std::string m = e.what();
+    throw SceneError(m.rfind(path, 0) == 0 ? m : path + ": key 'tank': " + m);
   } catch (const std::exception& e) {
     throw SceneError(path + ": " + e.what());
   }

@@ -2,6 +2,7 @@
 add_library(slosh_app STATIC
   Args.cpp
   BenchCommand.cpp
+  CompareCommand.cpp
   ForcedCommand.cpp
   ResultFiles.cpp
   RunCommand.cpp

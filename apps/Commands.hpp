@@ -23,6 +23,9 @@ class Args {
   bool help() const { return help_; }
   /// Checks that only these options were given and exactly one positional.
   void allow(const std::vector<std::string>& names) const;
+  /// Like allow(), for commands that take at least min_positional files.
+  void allow_many(const std::vector<std::string>& names, std::size_t min_positional) const;
+  const std::vector<std::string>& positional() const { return positional_; }
   const std::string& scene() const;
   std::optional<std::string> get(const std::string& name) const;
   std::optional<double> number(const std::string& name, double min, double max) const;
@@ -45,6 +48,7 @@ int cmd_run(const Args& a);
 int cmd_sweep(const Args& a);
 int cmd_forced(const Args& a);
 int cmd_bench(const Args& a);
+int cmd_compare(const Args& a);
 
 /// Runs body, mapping exceptions to messages on stderr and exit codes.
 int guarded(const char* command, const std::function<int()>& body);

@@ -1,0 +1,118 @@
+#include "apps/Commands.hpp"
+#include "apps/ResultFiles.hpp"
+#include "shipdynamics/Sweep.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <thread>
+
+namespace slosh::app {
+
+namespace {
+const char* kHelp =
+    "usage: slosh compare SCENE1 SCENE2 [SCENE3 ...] [--labels L1,L2,...] [--omega W1,...] [--jobs J] [--out DIR]\n"
+    "Sweeps every scene over the same frequencies (--omega, else the first scene's\n"
+    "sweep.omega) and writes DIR/compare.csv: omega, then per scene\n"
+    "LABEL_roll_amplitude_deg and LABEL_periodic, and for every scene after the\n"
+    "first LABEL_reduction = 1 - phi_LABEL / phi_FIRST (the roll reduction\n"
+    "against the first scene, e.g. the ballast condition). Each scene's own\n"
+    "sweep.csv goes to DIR/LABEL/. Plot with tools/plot_compare.py.\n";
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string c;
+  while (std::getline(ss, c, ',')) out.push_back(c);
+  return out;
+}
+
+std::string stem(const std::string& path) {
+  std::string b = path.substr(path.find_last_of('/') + 1);
+  return b.substr(0, b.find_last_of('.'));
+}
+}  // namespace
+
+int cmd_compare(const Args& a) {
+  if (a.help()) return std::fputs(kHelp, stdout), kOk;
+  return guarded("compare", [&] {
+    a.allow_many({"labels", "omega", "jobs", "out"}, 2);
+    std::vector<RollScene> scenes;
+    for (const auto& p : a.positional()) scenes.push_back(load(p));
+    std::vector<std::string> labels = a.get("labels") ? split(*a.get("labels")) : std::vector<std::string>{};
+    if (labels.empty())
+      for (const auto& p : a.positional()) labels.push_back(stem(p));
+    if (labels.size() != scenes.size()) throw UsageError("--labels needs one label per scene");
+    const std::vector<double> omegas = a.numbers("omega").value_or(scenes[0].sweep_omegas);
+    if (omegas.empty()) throw UsageError("no frequencies: give --omega or a sweep.omega in the first scene");
+    for (const auto& sc : scenes) {
+      if (!(sc.steepness > 0)) throw SceneError(sc.file + ": key 'waves.steepness': a sweep needs waves");
+      for (double w : omegas) sc.ship->hydro.at(w, sc.allow_extrapolation);
+    }
+    int jobs = static_cast<int>(a.number("jobs", 0, 1024).value_or(0));
+    if (jobs == 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+
+    std::vector<std::vector<SweepPoint>> all;
+    for (std::size_t s = 0; s < scenes.size(); ++s) {
+      std::size_t done = 0;
+      all.push_back(run_sweep(scenes[s], omegas, jobs, [&](std::size_t, const SweepPoint& p) {
+        std::fprintf(stderr, "compare %s %zu/%zu: omega %.4g rad/s, roll %.5g deg (%.2f s)\n", labels[s].c_str(),
+                     ++done, omegas.size(), p.result.omega, p.result.steady.amplitude * 180 / M_PI, p.wall_s);
+      }));
+    }
+
+    const std::string dir = a.out_dir();
+    make_directory(dir);
+    CsvTable cmp;
+    cmp.header = {"omega"};
+    for (std::size_t s = 0; s < scenes.size(); ++s) {
+      cmp.header.push_back(labels[s] + "_roll_amplitude_deg");
+      cmp.header.push_back(labels[s] + "_periodic");
+      if (s > 0) cmp.header.push_back(labels[s] + "_reduction");
+    }
+    for (std::size_t i = 0; i < omegas.size(); ++i) {
+      std::vector<std::string> row = {num(omegas[i])};
+      const double base = all[0][i].result.steady.amplitude;
+      for (std::size_t s = 0; s < scenes.size(); ++s) {
+        const auto& r = all[s][i].result;
+        row.push_back(num(r.steady.amplitude * 180 / M_PI));
+        row.push_back(r.steady.periodic ? "1" : "0");
+        if (s > 0) row.push_back(num(1.0 - r.steady.amplitude / base));
+      }
+      cmp.add(row);
+    }
+    for (std::size_t s = 0; s < scenes.size(); ++s) {
+      CsvTable one;
+      one.header = {"omega", "roll_amplitude_deg", "periodic", "period_spread", "periods_run", "wall_s"};
+      for (const auto& p : all[s])
+        one.add({num(p.result.omega), num(p.result.steady.amplitude * 180 / M_PI), p.result.steady.periodic ? "1" : "0",
+                 num(p.result.steady.spread), std::to_string(p.result.periods_run), num(p.wall_s)});
+      make_directory(dir + "/" + labels[s]);
+      one.write(dir + "/" + labels[s] + "/sweep.csv");
+    }
+    cmp.write(dir + "/compare.csv");
+
+    // The table, as the README shows it.
+    std::printf("| omega [rad/s] |");
+    for (std::size_t s = 0; s < scenes.size(); ++s)
+      std::printf(" %s [deg] |%s", labels[s].c_str(), s > 0 ? (" reduction " + labels[s] + " |").c_str() : "");
+    std::printf("\n|---|");
+    for (std::size_t s = 0; s < scenes.size(); ++s) std::printf(s > 0 ? "---|---|" : "---|");
+    std::printf("\n");
+    for (std::size_t i = 0; i < omegas.size(); ++i) {
+      std::printf("| %.2f |", omegas[i]);
+      const double base = all[0][i].result.steady.amplitude;
+      for (std::size_t s = 0; s < scenes.size(); ++s) {
+        const auto& r = all[s][i].result;
+        std::printf(" %.4f%s |", r.steady.amplitude * 180 / M_PI, r.steady.periodic ? "" : " (np)");
+        if (s > 0) std::printf(" %+.1f %% |", 100 * (1 - r.steady.amplitude / base));
+      }
+      std::printf("\n");
+    }
+    std::printf("(np: not periodic within the tolerance after the simulated periods)\nwrote %s/compare.csv\n",
+                dir.c_str());
+    return kOk;
+  });
+}
+
+}  // namespace slosh::app
