@@ -10,7 +10,7 @@ packages=(
   libgsl-dev            # interpolation, root finding, rk8pd reference integrator
   libeigen3-dev         # small dense systems
   libyaml-cpp-dev       # scenes
-  libhdf5-dev           # results
+  libhdf5-dev hdf5-tools   # results (h5ls, h5dump to inspect them)
   catch2                # tests (v2)
   python3 python3-matplotlib python3-numpy   # plots of sweep results
 )

@@ -1,6 +1,7 @@
 #include "shipdynamics/SceneSection.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -13,6 +14,14 @@ std::string fmt(double v) {
   s.precision(10);
   s << v;
   return s.str();
+}
+
+/// The resolved scene records numbers with 15 significant digits (0.00735,
+/// not yaml-cpp's round-trip 0.0073499999999999998).
+YAML::Node scalar_node(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.15g", v);
+  return YAML::Node(std::string(b));
 }
 
 std::string folder_of(const std::string& file) {
@@ -115,14 +124,14 @@ double SceneSection::number(const std::string& key, const Range& r, const std::s
   const std::string u = unit.empty() ? "" : " (" + unit + ")";
   if (!ok) fail(key, "expected " + r.describe() + u + ", got " + scalar_text(n));
   if (!r.contains(v)) fail(key, "expected " + r.describe() + u + ", got " + fmt(v));
-  resolved_[key] = v;
+  resolved_[key] = scalar_node(v);
   return v;
 }
 
 double SceneSection::number(const std::string& key, double fallback, const Range& r, const std::string& unit) {
   if (!has(key)) {
     used_->insert(key);
-    resolved_[key] = fallback;
+    resolved_[key] = scalar_node(fallback);
     return fallback;
   }
   return number(key, r, unit);
@@ -226,7 +235,9 @@ std::vector<double> SceneSection::numbers(const std::string& key, const Range& r
                     (ok ? fmt(v) : scalar_text(n[i])));
     out.push_back(v);
   }
-  resolved_[key] = out;
+  YAML::Node seq(YAML::NodeType::Sequence);
+  for (double v : out) seq.push_back(scalar_node(v));
+  resolved_[key] = seq;
   return out;
 }
 

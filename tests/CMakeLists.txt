@@ -7,6 +7,7 @@ add_executable(slosh_tests
   ship/test_forced_roll.cpp
   ship/test_hydro_gz.cpp
   ship/test_reference_integration.cpp
+  ship/test_result_files.cpp
   ship/test_roll_response.cpp
   ship/test_sweep.cpp
   multimodal/test_multimodal_linear.cpp
@@ -20,7 +21,8 @@ add_executable(slosh_tests
 )
 target_link_libraries(slosh_tests PRIVATE shipdynamics multimodal solver Catch2::Catch2)
 target_include_directories(slosh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slosh_tests PRIVATE GSL::gsl)
+target_link_libraries(slosh_tests PRIVATE GSL::gsl ${HDF5_C_LIBRARIES})
+target_include_directories(slosh_tests PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(slosh_tests PRIVATE SLOSH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SLOSH_EXE="$<TARGET_FILE:slosh>")
 add_dependencies(slosh_tests slosh)
 catch_discover_tests(slosh_tests)
