@@ -43,6 +43,7 @@ double CoupledRoll::accelerations(double t, const double* y, double* q_ddot) {
   const double* q_dot = y + 2 + n_;
   const double M_ship = eq_.moments(t, y[0], y[1]).sum();
   tank_.load(m, q, q_dot, load_);
+  load_.moment += moment_slope_ * (t - t_k_);  // zero unless a sub-stepped tank is extrapolated
   const double I = eq_.inertia() + load_.inertia;
   if (n_ == 0) return (M_ship + load_.moment) / I;
   // One implicit system for roll and the tank's coordinates.
@@ -109,7 +110,10 @@ RollRunResult CoupledRoll::run(double t_end, double phi0, double phi_dot0) {
   long k_sample = 1, k_couple = 1;
   std::vector<double> qdd(n_);
   RollMotion last{0.0, y[0], y[1], 0.0};
+  moment_slope_ = 0.0;
+  t_k_ = 0.0;
   if (stepped) last.phi_ddot = accelerations(t, y.data(), qdd.data());
+  double last_moment = load_.moment;
 
   // Targets are k * interval, computed from integers so that no drift builds up.
   auto next_sample = [&] { return std::min(t_end, k_sample * dt_s); };
@@ -129,6 +133,12 @@ RollRunResult CoupledRoll::run(double t_end, double phi0, double phi_dot0) {
       const RollMotion now{t, y[0], y[1], accelerations(t, y.data(), qdd.data())};
       tank_.advance(last, now);
       tank_.check(now, nullptr, nullptr);
+      // The load the tank measured at t_k, and (linear predictor) its rate
+      // over the interval just finished, carried into the next one.
+      tank_.load(now, nullptr, nullptr, load_);
+      moment_slope_ = settings_.predictor == LoadPredictor::Linear ? (load_.moment - last_moment) / (now.t - last.t) : 0.0;
+      last_moment = load_.moment;
+      t_k_ = now.t;
       last = now;
       ++k_couple;
       ++r.coupling_steps;

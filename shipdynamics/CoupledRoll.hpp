@@ -43,9 +43,17 @@ struct RollExtremum {
 
 struct RollRunResult;
 
+/// How a sub-stepped tank's load is carried across a coupling interval
+/// [t_k, t_k+1] (its inertia term is implicit either way).
+enum class LoadPredictor {
+  Constant,  ///< the moment measured at t_k (first order in the interval)
+  Linear,    ///< extrapolated from the measurements at t_k-1 and t_k (second order)
+};
+
 struct CoupledSettings {
   SolverSettings solver;
   double coupling_interval = 0.0;  ///< s; 0 = the tank's own (sub-stepped tanks only)
+  LoadPredictor predictor = LoadPredictor::Linear;
   double sample_interval = 0.0;    ///< s, spacing of the history rows (> 0)
   /// Early stop: every check_every samples (e.g. once per excitation period)
   /// the run so far is passed to stop(); returning true ends the run there.
@@ -85,6 +93,8 @@ class CoupledRoll {
   Eigen::MatrixXd A_;
   Eigen::VectorXd b_, x_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  // Predictor of a sub-stepped tank's moment: moment(t) += slope (t - t_k).
+  double t_k_ = 0.0, moment_slope_ = 0.0;
 
   /// Solves for phi'' and q'' at (t, y); leaves the tank load in load_.
   double accelerations(double t, const double* y, double* q_ddot);

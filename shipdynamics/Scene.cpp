@@ -106,6 +106,8 @@ RollScene parse(SceneSection& root, const TankRegistry& tanks) {
   sc.solver = read_solver(root.optional_section("solver"));
   SceneSection cpl = root.optional_section("coupling");
   sc.coupling_interval = cpl.number("interval", 0.0, Range::non_negative(), "s");
+  sc.predictor = cpl.choice("predictor", {"constant", "linear"}, "linear") == "linear" ? LoadPredictor::Linear
+                                                                                       : LoadPredictor::Constant;
   cpl.finish();
 
   if (root.has("forced")) {
@@ -154,6 +156,7 @@ RollRunResult integrate(const RollScene& sc, const RollEquation& eq, double t_en
   std::unique_ptr<TankModel> tank = sc.tank.make();
   cs.solver = sc.solver;
   cs.coupling_interval = sc.coupling_interval;
+  cs.predictor = sc.predictor;
   cs.sample_interval = sample_dt;
   CoupledRoll sim(eq, *tank, cs);
   return sim.run(t_end, sc.phi0, sc.phi_dot0);

@@ -67,6 +67,7 @@ struct RollScene {
   double phi0 = 0.0, phi_dot0 = 0.0;   ///< rad, rad/s
   SolverSettings solver;
   double coupling_interval = 0.0;      ///< s, 0 = the tank's own
+  LoadPredictor predictor = LoadPredictor::Linear;  ///< coupling.predictor
   std::optional<ForcedRollSettings> forced;  ///< the `forced:` section, if any
   std::vector<double> forced_omegas;         ///< from forced.omega or forced.period_ratios
   YAML::Node resolved;                       ///< every value used, defaults included

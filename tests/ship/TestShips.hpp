@@ -63,4 +63,45 @@ class OneModeTank final : public TankModel {
   double I_, c_, m_, k_, d_;
 };
 
+/// The same one-mode tank as a sub-stepped tank: it integrates its mode
+/// itself (RK4 substeps, phi'' interpolated linearly over the interval) and
+/// hands the ship only the split load
+///   M_fl = -(I - c^2/m) phi'' + (c/m)(k q + d q')
+/// so the staggered coupling must converge to OneModeTank's implicit result.
+class SubsteppedOneModeTank final : public TankModel {
+ public:
+  SubsteppedOneModeTank(double I, double c, double m, double k, double d, double interval, int substeps)
+      : I_(I), c_(c), m_(m), k_(k), d_(d), dt_(interval), n_(substeps) {}
+  std::string kind() const override { return "substepped_one_mode"; }
+  double coupling_interval() const override { return dt_; }
+  void load(const RollMotion&, const double*, const double*, TankLoad& out) const override {
+    out.inertia = I_ - c_ * c_ / m_;
+    out.moment = (c_ / m_) * (k_ * q_ + d_ * v_);
+  }
+
+ protected:
+  void do_advance(const RollMotion& a, const RollMotion& b) override {
+    const double h = (b.t - a.t) / n_;
+    auto acc = [&](double t, double q, double v) {
+      const double s = (t - a.t) / (b.t - a.t);
+      const double phidd = (1 - s) * a.phi_ddot + s * b.phi_ddot;
+      return (-k_ * q - d_ * v - c_ * phidd) / m_;
+    };
+    for (int i = 0; i < n_; ++i) {
+      const double t = a.t + i * h;
+      const double k1q = v_, k1v = acc(t, q_, v_);
+      const double k2q = v_ + 0.5 * h * k1v, k2v = acc(t + 0.5 * h, q_ + 0.5 * h * k1q, v_ + 0.5 * h * k1v);
+      const double k3q = v_ + 0.5 * h * k2v, k3v = acc(t + 0.5 * h, q_ + 0.5 * h * k2q, v_ + 0.5 * h * k2v);
+      const double k4q = v_ + h * k3v, k4v = acc(t + h, q_ + h * k3q, v_ + h * k3v);
+      q_ += h / 6 * (k1q + 2 * k2q + 2 * k3q + k4q);
+      v_ += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+    }
+  }
+
+ private:
+  double I_, c_, m_, k_, d_, dt_;
+  int n_;
+  double q_ = 0.0, v_ = 0.0;
+};
+
 }  // namespace slosh::test

@@ -180,3 +180,48 @@ TEST_CASE("OdeTankCouplingGivesTheTwoDegreeOfFreedomResponse", "[ship][coupling]
   const cd phi = eq.wave_moment_amplitude() * a22 / (a11 * a22 - a12 * a12);
   CHECK(a.amplitude == Approx(std::abs(phi)).epsilon(1e-4));
 }
+
+TEST_CASE("StaggeredCouplingConvergesToTheImplicitSystemAsTheIntervalShrinks", "[ship][coupling]") {
+  // The same linear liquid mode, once inside the implicit system (OneModeTank)
+  // and once as a sub-stepped tank behind the staggered coupling, with a
+  // frozen-liquid inertia of 50 % of J + A44. The roll history over the last 3
+  // of 60 periods must converge to the implicit one as the interval shrinks:
+  // first order with the constant predictor, second with the linear one.
+  const Ship s = test::linear_barge();
+  const double w = 6.14;
+  const HydroCoefficients hc = s.hydro.at(w);
+  const RegularWave wave{w, 7.35e-3, {}};
+  const RollEquation eq(s, hc, wave);
+  const double cc = 0.2, m = 1.0, k = 9.0 * 9.0, d = 2 * 0.05 * 9.0;
+  const double Il = 0.5 * eq.inertia() + cc * cc / m;  // frozen part I_l - c^2/m = 50 % of J + A44
+  const double T = wave.period();
+  auto roll = [&](TankModel& tank, LoadPredictor p) {
+    CoupledSettings cs;
+    cs.solver.rtol = 1e-11;
+    cs.solver.atol = 1e-14;
+    cs.sample_interval = T / 32;
+    cs.predictor = p;
+    CoupledRoll sim(eq, tank, cs);
+    return sim.run(60 * T, 0.0, 0.0).history.column("phi");
+  };
+  test::OneModeTank implicit_tank(Il, cc, m, k, d);
+  const std::vector<double> ref = roll(implicit_tank, LoadPredictor::Linear);
+  double amp = 0;
+  for (std::size_t i = ref.size() - 96; i < ref.size(); ++i) amp = std::max(amp, std::abs(ref[i]));
+  for (LoadPredictor p : {LoadPredictor::Constant, LoadPredictor::Linear}) {
+    std::vector<double> err;
+    for (int per_period : {32, 64, 128, 256}) {
+      test::SubsteppedOneModeTank tank(Il, cc, m, k, d, T / per_period, 8);
+      const std::vector<double> phi = roll(tank, p);
+      double e = 0;
+      for (std::size_t i = ref.size() - 96; i < ref.size(); ++i) e = std::max(e, std::abs(phi[i] - ref[i]) / amp);
+      err.push_back(e);
+    }
+    const double order = std::log2(err[2] / err[3]);
+    INFO("predictor " << (p == LoadPredictor::Linear ? "linear" : "constant") << ": errors " << err[0] << " "
+                      << err[1] << " " << err[2] << " " << err[3] << ", observed order " << order);
+    for (std::size_t i = 1; i < err.size(); ++i) CHECK(err[i] < err[i - 1]);
+    CHECK(order > (p == LoadPredictor::Linear ? 1.8 : 0.8));
+    CHECK(err[3] < (p == LoadPredictor::Linear ? 1e-4 : 1e-2));
+  }
+}
