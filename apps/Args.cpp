@@ -1,6 +1,8 @@
 #include "apps/Commands.hpp"
 
+#include <chrono>
 #include <cmath>
+#include <memory>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -108,6 +110,19 @@ RollScene load(const std::string& path) {
   } catch (const std::exception& e) {
     throw SceneError(path + ": " + e.what());
   }
+}
+
+std::function<void(double, double)> progress_printer(const std::string& what) {
+  using clock = std::chrono::steady_clock;
+  auto start = std::make_shared<clock::time_point>(clock::now());
+  auto last = std::make_shared<clock::time_point>(clock::now());
+  return [=](double t, double t_end) {
+    const auto now = clock::now();
+    if (std::chrono::duration<double>(now - *last).count() < 2.0) return;
+    *last = now;
+    std::fprintf(stderr, "%s: t = %.4g of %.4g s (%.0f %%), %.0f s elapsed\n", what.c_str(), t, t_end,
+                 100 * t / t_end, std::chrono::duration<double>(now - *start).count());
+  };
 }
 
 std::string scene_yaml(const RollScene& s) {

@@ -53,6 +53,9 @@ int cmd_compare(const Args& a);
 /// Runs body, mapping exceptions to messages on stderr and exit codes.
 int guarded(const char* command, const std::function<int()>& body);
 
+/// A progress line on stderr at most every 2 s of wall time, for long runs.
+std::function<void(double, double)> progress_printer(const std::string& what);
+
 /// The resolved scene as YAML text (stored in every HDF5 result).
 std::string scene_yaml(const RollScene& s);
 

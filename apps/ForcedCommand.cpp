@@ -44,6 +44,7 @@ int cmd_forced(const Args& a) {
     std::vector<double> walls;
     for (std::size_t i = 0; i < omegas.size(); ++i) {
       fs.omega = omegas[i];
+      fs.progress = progress_printer("slosh forced " + std::to_string(i + 1) + "/" + std::to_string(omegas.size()));
       auto tank = sc.tank.make();
       const auto t0 = std::chrono::steady_clock::now();
       results.push_back(run_forced_roll(*tank, fs));

@@ -30,7 +30,7 @@ int cmd_run(const Args& a) {
       if (!w_arg && !sc.run_omega)
         throw UsageError("the scene has waves but no waves.omega: give --omega W");
       omega = w_arg ? *w_arg : *sc.run_omega;
-      WaveRunResult r = run_wave(sc, omega);
+      WaveRunResult r = run_wave(sc, omega, progress_printer("slosh run"));
       run = std::move(r.run);
       coeff = r.coeff;
       kind = "regular_wave";

@@ -146,6 +146,7 @@ RollRunResult CoupledRoll::run(double t_end, double phi0, double phi_dot0) {
     }
     if (std::abs(t - next_sample()) <= eps) {
       record(t, y.data(), r.history);
+      if (settings_.progress) settings_.progress(t, t_end);
       if (settings_.stop && settings_.check_every > 0 && k_sample % settings_.check_every == 0 && t < t_end - eps) {
         r.t_end = t;
         if (settings_.stop(r)) {

@@ -59,6 +59,8 @@ struct CoupledSettings {
   /// the run so far is passed to stop(); returning true ends the run there.
   int check_every = 0;
   std::function<bool(const RollRunResult&)> stop;
+  /// Called at every history sample with (t, t_end), e.g. for a progress line.
+  std::function<void(double, double)> progress;
 };
 
 struct RollRunResult {

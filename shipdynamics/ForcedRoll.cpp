@@ -67,6 +67,7 @@ ForcedRollResult run_forced_roll(TankModel& tank, const ForcedRollSettings& s) {
     x.noalias() = lu.solve(rhs_b);
     for (int i = 0; i < n; ++i) out[i] = x[i];
   };
+  const double t_total = samples * dt;
   auto record = [&](double t) {
     const RollMotion m = forced_motion(s, t);
     solve(m, y.data(), qdd.data());
@@ -75,6 +76,7 @@ ForcedRollResult run_forced_roll(TankModel& tank, const ForcedRollSettings& s) {
     tank.sample(m, y.data(), y.data() + n, qdd.data(), vals.data());
     row.insert(row.end(), vals.begin(), vals.end());
     for (std::size_t c = 0; c < row.size(); ++c) r.history.columns[c].push_back(row[c]);
+    if (s.progress) s.progress(t, t_total);
   };
 
   if (n > 0) {

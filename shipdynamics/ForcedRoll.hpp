@@ -16,6 +16,7 @@
 #include "shipdynamics/Ramp.hpp"
 #include "shipdynamics/TankModel.hpp"
 
+#include <functional>
 #include <vector>
 
 namespace slosh {
@@ -29,6 +30,7 @@ struct ForcedRollSettings {
   int samples_per_period = 128;
   double periodic_tolerance = 0.005;  ///< relative, per-period first-harmonic amplitudes
   SolverSettings solver;
+  std::function<void(double, double)> progress;  ///< (t, t_end) at every sample, if set
 };
 
 struct FirstHarmonic {

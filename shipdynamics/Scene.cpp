@@ -168,7 +168,7 @@ void require_ship(const RollScene& sc) {
 
 }  // namespace
 
-WaveRunResult run_wave(const RollScene& sc, double omega) {
+WaveRunResult run_wave(const RollScene& sc, double omega, const std::function<void(double, double)>& progress) {
   require_ship(sc);
   WaveRunResult r;
   r.omega = omega;
@@ -178,6 +178,7 @@ WaveRunResult run_wave(const RollScene& sc, double omega) {
   const double T = wave.period();
   const SteadyStateSettings& st = sc.steady;
   CoupledSettings cs;
+  cs.progress = progress;
   if (st.early_stop) {
     // Checked once per excitation period, from min_periods on.
     cs.check_every = sc.samples_per_period;

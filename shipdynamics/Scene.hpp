@@ -88,7 +88,9 @@ struct WaveRunResult {
 };
 
 /// One wave run at w over scene.steady.periods periods (with the tank the scene names).
-WaveRunResult run_wave(const RollScene& scene, double omega);
+/// progress(t, t_end), if given, is called at every history sample.
+WaveRunResult run_wave(const RollScene& scene, double omega,
+                       const std::function<void(double, double)>& progress = {});
 
 /// One free-decay run (steepness 0) over scene.decay_duration.
 struct DecayRunResult {
