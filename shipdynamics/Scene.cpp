@@ -29,11 +29,12 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 
 SolverSettings read_solver(SceneSection s) {
-  SolverSettings o;
-  o.method = parse_ode_method(s.choice("method", {"cvode_adams", "cvode_bdf", "arkode_verner8"}, "cvode_adams"));
-  o.rtol = s.number("rtol", 1e-10, Range{1e-14, 1e-2, false, false}, "");
-  o.atol = s.number("atol", 1e-12, Range{1e-16, 1e-2, false, false}, "rad, rad/s, m, m/s");
-  o.max_step = s.number("max_step", 0.0, Range::non_negative(), "s");
+  SolverSettings o;  // defaults from SolverSettings
+  o.method = parse_ode_method(
+      s.choice("method", {"cvode_adams", "cvode_bdf", "arkode_verner8"}, ode_method_name(o.method)));
+  o.rtol = s.number("rtol", o.rtol, Range{1e-14, 1e-2, false, false}, "");
+  o.atol = s.number("atol", o.atol, Range{1e-16, 1e-2, false, false}, "rad, rad/s, m, m/s");
+  o.max_step = s.number("max_step", o.max_step, Range::non_negative(), "s");
   s.finish();
   return o;
 }

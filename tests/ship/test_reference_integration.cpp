@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include "TestShips.hpp"
+#include "multimodal/MultimodalScene.hpp"
 #include "shipdynamics/Scene.hpp"
 
 #include <gsl/gsl_errno.h>
@@ -63,4 +64,15 @@ TEST_CASE("BallastSweepAgreesWithAnIndependentRk8pdIntegration", "[ship][referen
     INFO("omega " << w << ": slosh " << r.steady.amplitude << ", rk8pd " << ref);
     CHECK(r.steady.amplitude == Approx(ref).epsilon(1e-5));  // the issue asks 1 %; both are far tighter
   }
+}
+
+TEST_CASE("DefaultToleranceReachesOneInAMillionWithTheMultimodalTank", "[ship][solver][multimodal]") {
+  const TankRegistry tanks = {{"none", make_no_tank}, {"multimodal", make_multimodal_tank}};
+  RollScene sc = load_scene(test::data("scenes/barge_case1_multimodal.yaml"), tanks);
+  const double w = 6.14;
+  const double a = run_wave(sc, w).steady.amplitude;
+  sc.solver.rtol = 1e-12;
+  sc.solver.atol = 1e-14;
+  const double ref = run_wave(sc, w).steady.amplitude;
+  CHECK(std::abs(a - ref) / ref < 1e-6);
 }
