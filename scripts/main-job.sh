@@ -16,4 +16,4 @@ fi
 build/apps/slosh compare "${scenes[@]}" --labels "$labels" --out out/main
 /usr/bin/python3 tools/plot_roll.py out/main/roll_response.png \
   --title "Reference barge, s_w = 7.35e-3: ballast condition against case 1 tank" out/main/compare.csv
-echo "table: out/main/compare.csv   plot: out/main/roll_response.png"
+echo "table: out/main/compare.csv   plot: out/main/roll_response.png (the README shows docs/figures/roll_response_case1.png, made the same way)"
