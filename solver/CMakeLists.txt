@@ -1,5 +1,19 @@
 # The embedded 2-D SPH tank solver (sph.md), implementing the tank-moment
 # interface of shipdynamics/TankModel.hpp.
-add_library(solver INTERFACE)
-target_include_directories(solver INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(solver INTERFACE shipdynamics)
+add_library(solver
+  CellList.cpp
+  DensityTreatment.cpp
+  ForceRegistry.cpp
+  Integrators.cpp
+  SphScene.cpp
+  SphSystem.cpp
+  SphTank.cpp
+  Walls.cpp
+)
+target_include_directories(solver PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(solver PUBLIC shipdynamics)
+# The pair loop dominates the run time: optimise it fully even in other build types.
+target_compile_options(solver PRIVATE -O3)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(solver PUBLIC OpenMP::OpenMP_CXX)
+endif()

@@ -1,0 +1,43 @@
+#include "solver/CellList.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace slosh::sph {
+
+void CellList::configure(Real y0, Real y1, Real z0, Real z1, Real cell) {
+  y0_ = y0;
+  z0_ = z0;
+  inv_cell_ = 1.0 / cell;
+  ny_ = std::max(1, static_cast<int>(std::ceil((y1 - y0) * inv_cell_)));
+  nz_ = std::max(1, static_cast<int>(std::ceil((z1 - z0) * inv_cell_)));
+  start_.assign(static_cast<std::size_t>(ny_ * nz_) + 1, 0);
+}
+
+// Particles outside the grid are put in its edge cells; they are outside the
+// tank and the solver's state check reports them after the step.
+int CellList::cell_y(Real y) const {
+  const int c = static_cast<int>(std::floor((y - y0_) * inv_cell_));
+  return std::min(std::max(c, 0), ny_ - 1);
+}
+int CellList::cell_z(Real z) const {
+  const int c = static_cast<int>(std::floor((z - z0_) * inv_cell_));
+  return std::min(std::max(c, 0), nz_ - 1);
+}
+
+void CellList::build(const Real* y, const Real* z, std::size_t n) {
+  cell_.resize(n);
+  order_.resize(n);
+  std::fill(start_.begin(), start_.end(), 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    cell_[i] = cell_of(y[i], z[i]);
+    ++start_[static_cast<std::size_t>(cell_[i]) + 1];
+  }
+  for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+  // Stable placement: `fill` walks each cell from its start.
+  std::vector<std::size_t>& fill = fill_;
+  fill.assign(start_.begin(), start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) order_[fill[static_cast<std::size_t>(cell_[i])]++] = i;
+}
+
+}  // namespace slosh::sph

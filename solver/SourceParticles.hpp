@@ -1,0 +1,82 @@
+#pragma once
+// The particles a fluid particle interacts with in one force evaluation:
+// the fluid itself, then the wall's particles (ghost mirrors or boundary
+// particles), gathered once per evaluation and then copied in cell order so
+// that the pair loop reads contiguous memory.
+
+#include "solver/Types.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace slosh::sph {
+
+enum class SourceKind : std::uint8_t { Fluid = 0, Ghost = 1, Boundary = 2 };
+
+struct SourceParticles {
+  std::vector<Real> y, z, vy, vz, rho, p;
+  std::vector<Real> p_over_rho2;  ///< P / rho^2 (momentum equation)
+  std::vector<Real> tensile;      ///< R = eps_t |P| / rho^2 where P < 0, else 0 (Monaghan 2000)
+  std::vector<Real> m;            ///< kg/m
+  std::vector<SourceKind> kind;
+  std::vector<std::uint32_t> index;  ///< fluid index (Fluid), boundary index (Boundary), fluid parent (Ghost)
+
+  std::size_t size() const { return y.size(); }
+  void clear() {
+    for (auto* v : {&y, &z, &vy, &vz, &rho, &p, &p_over_rho2, &tensile, &m}) v->clear();
+    kind.clear();
+    index.clear();
+  }
+  void reserve(std::size_t n) {
+    for (auto* v : {&y, &z, &vy, &vz, &rho, &p, &p_over_rho2, &tensile, &m}) v->reserve(n);
+    kind.reserve(n);
+    index.reserve(n);
+  }
+  /// Appends one particle; pressure-derived fields are filled by finalize().
+  void push(Real y_, Real z_, Real vy_, Real vz_, Real rho_, Real p_, Real m_, SourceKind k, std::uint32_t idx) {
+    y.push_back(y_);
+    z.push_back(z_);
+    vy.push_back(vy_);
+    vz.push_back(vz_);
+    rho.push_back(rho_);
+    p.push_back(p_);
+    m.push_back(m_);
+    kind.push_back(k);
+    index.push_back(idx);
+  }
+  /// Fills p_over_rho2 and tensile from p and rho.
+  void finalize(Real tensile_eps) {
+    const std::size_t n = size();
+    p_over_rho2.resize(n);
+    tensile.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Real r2 = 1.0 / (rho[i] * rho[i]);
+      p_over_rho2[i] = p[i] * r2;
+      tensile[i] = p[i] < 0.0 ? -tensile_eps * p[i] * r2 : 0.0;
+    }
+  }
+  /// this = other permuted by order (this[k] = other[order[k]]).
+  void gather(const SourceParticles& o, const std::vector<std::size_t>& order) {
+    const std::size_t n = order.size();
+    for (auto* v : {&y, &z, &vy, &vz, &rho, &p, &p_over_rho2, &tensile, &m}) v->resize(n);
+    kind.resize(n);
+    index.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t i = order[k];
+      y[k] = o.y[i];
+      z[k] = o.z[i];
+      vy[k] = o.vy[i];
+      vz[k] = o.vz[i];
+      rho[k] = o.rho[i];
+      p[k] = o.p[i];
+      p_over_rho2[k] = o.p_over_rho2[i];
+      tensile[k] = o.tensile[i];
+      m[k] = o.m[i];
+      kind[k] = o.kind[i];
+      index[k] = o.index[i];
+    }
+  }
+};
+
+}  // namespace slosh::sph

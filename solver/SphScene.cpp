@@ -1,0 +1,69 @@
+#include "solver/SphScene.hpp"
+
+#include "solver/DensityTreatment.hpp"
+#include "solver/ForceModel.hpp"
+#include "solver/Integrators.hpp"
+#include "solver/Walls.hpp"
+
+#include <cmath>
+
+namespace slosh {
+
+sph::SphTankSettings read_sph_tank_settings(SceneSection& tank, const ShipSite& site) {
+  sph::SphTankSettings out;
+  sph::SphSettings& s = out.sph;
+  s.g = site.g;
+  s.breadth = tank.number("breadth", Range::positive(), "m");
+  out.length = tank.number("length", Range::positive(), "m");
+  s.height = tank.number("height", Range::positive(), "m");
+  s.depth = tank.number("depth", Range::positive(), "m");
+  if (s.depth >= s.height) tank.fail("depth", "a liquid depth below the tank height " + std::to_string(s.height) + " m");
+  s.bottom_z = tank.number("bottom_z", site.on_ship ? -0.5 * s.depth : 0.0, Range{}, "m");
+  s.rho0 = tank.number("liquid_density", site.rho, Range::positive(), "kg/m^3");
+
+  SceneSection p = tank.optional_section("sph");
+  s.kernel = p.choice("kernel", sph::kernel_names(), "wendland");
+  s.viscosity = p.choice("viscosity", sph::viscosity_names(), "artificial");
+  if (s.viscosity == "artificial")
+    s.alpha = p.number("alpha", 0.02, Range::between(0.0, 1.0), "-");
+  else
+    s.kinematic_viscosity = p.number("kinematic_viscosity", 1e-6, Range::positive(), "m^2/s");
+  s.walls = p.choice("walls", sph::wall_names(), "ghost");
+  if (s.walls == "dynamic") s.boundary_layers = p.integer("boundary_layers", 1, Range::between(1, 8));
+  s.density = p.choice("density", sph::density_names(), "none");
+  if (s.density == "mls") s.mls_interval = p.integer("mls_interval", 20, Range::between(1, 100000));
+  if (s.density == "delta") s.delta = p.number("delta", 0.1, Range::between(0.0, 1.0), "-");
+  s.integrator = p.choice("integrator", sph::integrator_names(), "predictor-corrector");
+  const double cf_default = s.integrator == "rk4" ? 1.0 : s.integrator == "symplectic" ? 0.2 : 0.15;
+  s.courant = p.number("courant", cf_default, Range::between(1e-3, 3.0), "-");
+  s.xsph = p.flag("xsph", false);
+  if (s.xsph) s.xsph_eps = p.number("xsph_epsilon", 0.5, Range::between(0.0, 1.0), "-");
+  s.tensile_correction = p.flag("tensile_correction", false);
+  if (s.tensile_correction) s.tensile_eps = p.number("tensile_epsilon", 0.2, Range::between(0.0, 1.0), "-");
+  s.sound_speed = p.number("sound_speed", 20.0 * std::sqrt(s.g * s.depth), Range::positive(), "m/s");
+  if (p.has("particles") && p.has("spacing"))
+    p.fail("spacing", "either 'particles' or 'spacing', not both");
+  if (p.has("spacing"))
+    s.spacing = p.number("spacing", Range{0.0, 0.5 * s.depth, true, false}, "m");
+  else
+    s.particles = p.integer("particles", 3000, Range::between(16, 10000000));
+  s.h_over_dx = p.number("h_over_dx", 1.3, Range::between(1.0, 2.0), "-");
+  const double w1 = std::sqrt(s.g * (M_PI / s.breadth) * std::tanh(M_PI / s.breadth * s.depth));
+  out.coupling_interval = p.number("coupling_interval", 2.0 * M_PI / w1 / 200.0, Range::positive(), "s");
+  s.threads = p.integer("threads", 1, Range::between(1, 1024));
+  const std::string mm = p.choice("moment_method", {"kinematic", "force"}, "kinematic");
+  out.moment_method = mm == "force" ? sph::MomentMethod::Force : sph::MomentMethod::Kinematic;
+  s.resort_interval = p.integer("resort_interval", 50, Range::between(0, 1000000));
+  s.density_band = p.number("density_band", 0.2, Range{0.0, 1.0, true, false}, "-");
+  s.initial_wave = p.number("initial_wave", 0.0, Range::between(-0.5 * s.depth, 0.5 * s.depth), "m");
+  p.finish();
+  tank.finish();
+  return out;
+}
+
+std::unique_ptr<TankModel> make_sph_tank(SceneSection& tank, const ShipSite& site) {
+  const sph::SphTankSettings s = read_sph_tank_settings(tank, site);
+  return std::make_unique<sph::SphTank>(s);
+}
+
+}  // namespace slosh

@@ -1,0 +1,66 @@
+#pragma once
+// SphTank: the 2-D SPH liquid behind the tank-moment interface. A sub-stepped
+// tank (dof() = 0): advance() runs the particles with their own Courant steps
+// from the ship's motion at one coupling time to the next; load() returns what
+// was measured at the end of the last advance, with the frozen-liquid inertia
+// as the implicit part (TankModel.hpp):
+//   inertia = L sum m |r|^2,   moment = M_measured + inertia phi''_measured,
+// so that liquid_moment(load, phi'') reproduces the measured moment at phi''.
+
+#include "shipdynamics/TankModel.hpp"
+#include "solver/SphSystem.hpp"
+
+#include <vector>
+
+namespace slosh::sph {
+
+enum class MomentMethod {
+  Force,      ///< -sum m [r x f_pair]_x at the end of the interval (sph.md route 1)
+  Kinematic,  ///< -dH/dt + sum m [r x g]_x, dH/dt from a quadratic fit of H over the interval (route 2)
+};
+
+struct SphTankSettings {
+  SphSettings sph;
+  Real length = 1.0;              ///< m, tank length along x (2-D results are multiplied by it)
+  Real coupling_interval = 0.01;  ///< s, longest interval between advance() calls
+  MomentMethod moment_method = MomentMethod::Kinematic;
+};
+
+class SphTank final : public slosh::TankModel {
+ public:
+  explicit SphTank(const SphTankSettings& s);
+
+  std::string kind() const override { return "sph"; }
+  /// Linear first sloshing frequency sqrt(g k1 tanh(k1 d)), k1 = pi/B (multimodal.md section 0).
+  double natural_frequency() const override;
+  void load(const slosh::RollMotion& m, const double* q, const double* q_dot, slosh::TankLoad& out) const override;
+  double coupling_interval() const override { return set_.coupling_interval; }
+  std::vector<slosh::Channel> channels() const override;
+  void sample(const slosh::RollMotion& m, const double* q, const double* q_dot, const double* q_ddot,
+              double* values) const override;
+
+  const SphSystem& system() const { return sys_; }
+  const SphTankSettings& settings() const { return set_; }
+  /// Whole-tank moments (N m) at the end of the last advance, by each route.
+  double moment_force() const { return moment_force_; }
+  double moment_kinematic() const { return moment_kinematic_; }
+  /// Whole-tank frozen-liquid inertia (kg m^2) at the end of the last advance.
+  double frozen_inertia() const { return inertia_; }
+  double liquid_mass() const { return set_.length * sys_.liquid_mass(); }
+
+ protected:
+  void do_advance(const slosh::RollMotion& a, const slosh::RollMotion& b) override;
+
+ private:
+  void measure_end(const slosh::RollMotion& b, double dH_dt);
+
+  SphTankSettings set_;
+  SphSystem sys_;
+  bool started_ = false;
+  std::vector<double> ht_, hv_;  // (t, H) samples over the current interval
+  double last_h_ = 0.0;          // H at the end of the last interval (per unit length)
+  double moment_force_ = 0.0, moment_kinematic_ = 0.0, inertia_ = 0.0, phi_ddot_ = 0.0;
+  LiquidMeasures last_;
+};
+
+}  // namespace slosh::sph

@@ -1,0 +1,42 @@
+#pragma once
+// Viscous pair terms Pi_ab of the momentum equation (sph.md "Viscosity"):
+//   dv_a/dt -= sum_b m_b Pi_ab grad_a W_ab.
+// Template parameters of the force loop (inlined, no virtual call per pair).
+// vr = v_ab . r_ab, r2 = |r_ab|^2.
+
+#include "solver/Types.hpp"
+
+namespace slosh::sph {
+
+/// Monaghan (1992) artificial viscosity with the approaching-pair switch:
+///   Pi_ab = -alpha c_s h mu_ab / rho_ab,  mu_ab = v_ab . r_ab / (r^2 + 0.01 h^2)  if v_ab . r_ab < 0, else 0.
+class MonaghanViscosity {
+ public:
+  static constexpr const char* name = "artificial";
+  MonaghanViscosity(Real alpha, Real sound_speed, Real h)
+      : k_(-alpha * sound_speed * h), eta2_(0.01 * h * h) {}
+  Real Pi(Real vr, Real r2, Real rho_a, Real rho_b) const {
+    if (vr >= 0.0) return 0.0;
+    return k_ * vr / ((r2 + eta2_) * 0.5 * (rho_a + rho_b));
+  }
+
+ private:
+  Real k_, eta2_;
+};
+
+/// Cleary (1998) "real" viscosity, a consistent estimate of mu lap(v) / rho:
+///   Pi_ab = -(2 xi mu / (rho_a rho_b)) v_ab . r_ab / (r^2 + 0.01 h^2),  xi = 4,
+/// with the dynamic viscosity mu = rho0 nu.
+class ClearyViscosity {
+ public:
+  static constexpr const char* name = "cleary";
+  ClearyViscosity(Real dynamic_viscosity, Real h) : k_(-8.0 * dynamic_viscosity), eta2_(0.01 * h * h) {}
+  Real Pi(Real vr, Real r2, Real rho_a, Real rho_b) const {
+    return k_ * vr / ((r2 + eta2_) * rho_a * rho_b);
+  }
+
+ private:
+  Real k_, eta2_;
+};
+
+}  // namespace slosh::sph

@@ -1,0 +1,79 @@
+// A tank at rest stays at rest and hydrostatic; liquid mass is exact.
+
+#include "SphTestSupport.hpp"
+#include "solver/SphTank.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+
+using namespace slosh::sph;
+
+namespace {
+
+// 0.4 m x 0.2 m of water in a 0.4 m high tank, 40 x 20 particles, axis at the bottom's centre.
+std::string resting_tank(const std::string& walls, const std::string& kernel = "wendland",
+                         const std::string& integ = "symplectic", const std::string& density = "delta") {
+  return "tank: {breadth: 0.4, length: 1.0, height: 0.4, depth: 0.2,\n"
+         "  sph: {kernel: " + kernel + ", walls: " + walls + ", particles: 800, integrator: " + integ + ",\n"
+         "        sound_speed: 15, alpha: 0.05, density: " + density + "}}\n";
+}
+
+void run_at_rest(SphTank& tank, double t_end) {
+  const double dt = 0.01;
+  slosh::RollMotion a;
+  for (double t = 0; t < t_end - 1e-9; t += dt) {
+    slosh::RollMotion b;
+    b.t = t + dt;
+    tank.advance(a, b);
+    a = b;
+  }
+}
+
+}  // namespace
+
+TEST_CASE("SPH tank at rest stays at rest and the bottom pressure is rho g h with ghost walls", "[sph]") {
+  SphTank tank(sphtest::settings_from_yaml(resting_tank("ghost", "gaussian", "rk4", "mls")));
+  const SphSystem& s = tank.system();
+  // Bottom pressure by the wall-pressure method of the study (force of the
+  // ghosts on the fluid strip over a sensor of 3 spacings, divided by its
+  // length), near the centre and halfway to the walls, averaged over the
+  // second half second.
+  const double p_ref = 1000.0 * 9.81 * 0.2, ds = 3 * s.dx(), zb = s.geometry().z_bottom;
+  const double ys[3] = {-0.105, 0.005, 0.105};  // sensor edges fall between particle columns
+  double p_mean[3] = {0, 0, 0};
+  int samples = 0;
+  const double dt = 0.01;
+  slosh::RollMotion a;
+  for (int k = 0; k < 100; ++k) {
+    slosh::RollMotion b;
+    b.t = a.t + dt;
+    tank.advance(a, b);
+    a = b;
+    if (k < 50) continue;
+    for (int j = 0; j < 3; ++j)
+      p_mean[j] += s.wall_force(ys[j] - 0.5 * ds, ys[j] + 0.5 * ds, zb, zb + s.force_model().support()).z / ds;
+    ++samples;
+  }
+  // Speeds: far below the gravity-wave speed sqrt(g d) = 1.4 m/s (the study's pressure settings:
+  // Gaussian kernel, MLS re-initialisation every 20 steps, RK4).
+  const LiquidMeasures m = s.measure();
+  INFO("max speed after 1 s: " << m.max_speed << " m/s");
+  CHECK(m.max_speed < 0.005);
+  for (int j = 0; j < 3; ++j) {
+    const double p = p_mean[j] / samples;
+    INFO("bottom pressure at y = " << ys[j] << ": " << p << " Pa, rho g d = " << p_ref << " Pa");
+    CHECK(std::abs(p / p_ref - 1.0) < 0.02);
+  }
+}
+
+TEST_CASE("SPH liquid mass is exactly the filled volume times the density and never changes", "[sph]") {
+  SphTank tank(sphtest::settings_from_yaml(resting_tank("dynamic")));
+  const double mass0 = tank.liquid_mass();
+  CHECK(mass0 == Approx(1000.0 * 0.4 * 0.2 * 1.0).epsilon(1e-14));
+  run_at_rest(tank, 0.1);
+  // Particle count and masses are constant: the sum is the same number, bit for bit.
+  CHECK(tank.liquid_mass() == mass0);
+  CHECK(tank.system().fluid().size() == 800u);
+}
