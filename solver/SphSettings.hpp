@@ -44,7 +44,7 @@ struct SphSettings {
   int threads = 1;
   int resort_interval = 50;                  ///< steps between re-sorting the fluid arrays by cell
   Real density_band = 0.2;                   ///< |rho/rho0 - 1| beyond this is an error
-  Real initial_wave = 0.0;                   ///< m, amplitude of a mode-1 cosine free surface at t = 0
+  Real initial_wave = 0.0;                   ///< m, amplitude a of a free mode-1 standing wave, flat at t = 0
 };
 
 }  // namespace slosh::sph

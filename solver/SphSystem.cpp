@@ -42,17 +42,25 @@ SphSystem::SphSystem(const SphSettings& s)
   const std::size_t n = static_cast<std::size_t>(nb) * static_cast<std::size_t>(nd);
   fluid_.resize(n);
   fluid_.mass = s.rho0 * s.breadth * s.depth / static_cast<Real>(n);  // total liquid mass exact
-  const Real k1 = kPi / s.breadth;
+  // Optional free standing wave of mode 1 (linear theory, multimodal.md section 0):
+  // started at the instant its surface is flat, so the hydrostatic pressure is
+  // exact and the velocity is grad of
+  //   Phi = A cos(k1 (y + B/2)) cosh(k1 (z - z_b)) / cosh(k1 d),  A = a sigma1 / (k1 tanh(k1 d)),
+  // surface elevation a sin(sigma1 t) cos(k1 (y + B/2)).
+  const Real k1 = kPi / s.breadth, E1 = std::tanh(k1 * s.depth);
+  const Real sigma1 = std::sqrt(s.g * k1 * E1);
+  const Real A = s.initial_wave * sigma1 / (k1 * E1), ch = std::cosh(k1 * s.depth);
   for (int j = 0; j < nd; ++j)
     for (int i = 0; i < nb; ++i) {
       const std::size_t a = static_cast<std::size_t>(j) * nb + i;
       const Real y = geo_.y_left + (i + 0.5) * dxy;
-      const Real zeta = s.initial_wave * std::cos(k1 * (y - geo_.y_left));
-      const Real z = geo_.z_bottom + (j + 0.5) * dxz * (1.0 + zeta / s.depth);
+      const Real z = geo_.z_bottom + (j + 0.5) * dxz;
+      const Real ky = k1 * (y - geo_.y_left), kz = k1 * (z - geo_.z_bottom);
       fluid_.y[a] = y;
       fluid_.z[a] = z;
-      fluid_.vy[a] = fluid_.vz[a] = 0.0;
-      fluid_.rho[a] = eos_.density(s.rho0 * s.g * (geo_.z_bottom + s.depth + zeta - z));  // hydrostatic
+      fluid_.vy[a] = -A * k1 * std::sin(ky) * std::cosh(kz) / ch;
+      fluid_.vz[a] = A * k1 * std::cos(ky) * std::sinh(kz) / ch;
+      fluid_.rho[a] = eos_.density(s.rho0 * s.g * (geo_.z_bottom + s.depth - z));  // hydrostatic
     }
 
   force_ = make_force_model(s.kernel, s.viscosity,
