@@ -33,6 +33,8 @@ class PredictorCorrector final : public Integrator {
     ParticleArrays* b = s.boundary();
     if (b) bdrho0_ = s.boundary_rates().drho;
     // Predictor: r* = r + dt u + dt^2/2 a, v* = v + dt a, rho* = rho + dt drho.
+    const int nt = s.settings().threads;
+#pragma omp parallel for schedule(static) num_threads(nt)
     for (std::size_t i = 0; i < n; ++i) {
       f.y[i] += dt * r.uy[i] + 0.5 * dt * dt * r.ay[i];
       f.z[i] += dt * r.uz[i] + 0.5 * dt * dt * r.az[i];
@@ -45,6 +47,7 @@ class PredictorCorrector final : public Integrator {
     s.constrain();
     s.evaluate(t0 + dt);
     // Corrector: v = v* + dt/2 (a* - a^n), rho likewise, r = r*.
+#pragma omp parallel for schedule(static) num_threads(nt)
     for (std::size_t i = 0; i < n; ++i) {
       f.vy[i] += 0.5 * dt * (r.ay[i] - ay0_[i]);
       f.vz[i] += 0.5 * dt * (r.az[i] - az0_[i]);
@@ -75,6 +78,8 @@ class Symplectic final : public Integrator {
     save(s, c0_);
     ParticleArrays* b = s.boundary();
     // Half step with the rates at n.
+    const int nt = s.settings().threads;
+#pragma omp parallel for schedule(static) num_threads(nt)
     for (std::size_t i = 0; i < n; ++i) {
       f.y[i] += 0.5 * dt * r.uy[i];
       f.z[i] += 0.5 * dt * r.uz[i];
@@ -88,6 +93,7 @@ class Symplectic final : public Integrator {
     s.evaluate(t0 + 0.5 * dt);
     // Corrector: v^{n+1} = v^n + dt a^{n+1/2}; r^{n+1} = r^n + dt (v^{n+1} + v^n)/2 (+ XSPH
     // correction of the half step); rho^{n+1} = rho^n (2 - eps)/(2 + eps), eps = -drho dt / rho.
+#pragma omp parallel for schedule(static) num_threads(nt)
     for (std::size_t i = 0; i < n; ++i) {
       const Real cy = r.uy[i] - f.vy[i], cz = r.uz[i] - f.vz[i];
       const Real vy1 = c0_.vy[i] + dt * r.ay[i], vz1 = c0_.vz[i] + dt * r.az[i];
@@ -134,6 +140,8 @@ class RungeKutta4 final : public Integrator {
     // Accumulates weight * k of the current rates; sets the state to y0 + c dt k.
     auto stage = [&](Real weight, Real c) {
       const ParticleRates& r = s.rates();
+      const int nt = s.settings().threads;
+#pragma omp parallel for schedule(static) num_threads(nt)
       for (std::size_t i = 0; i < n; ++i) {
         acc_.y[i] += weight * r.uy[i];
         acc_.z[i] += weight * r.uz[i];
@@ -160,6 +168,8 @@ class RungeKutta4 final : public Integrator {
     s.evaluate(t0 + dt);
     const ParticleRates& r = s.rates();
     const Real w = dt / 6.0;
+    const int nt = s.settings().threads;
+#pragma omp parallel for schedule(static) num_threads(nt)
     for (std::size_t i = 0; i < n; ++i) {
       f.y[i] = c0_.y[i] + w * (acc_.y[i] + r.uy[i]);
       f.z[i] = c0_.z[i] + w * (acc_.z[i] + r.uz[i]);

@@ -1,0 +1,73 @@
+// Violent sloshing keeps every particle in the tank; results do not depend
+// on the number of threads, bit for bit.
+
+#include "SphTestSupport.hpp"
+#include "solver/SphTank.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+using namespace slosh::sph;
+
+namespace {
+
+std::string violent_tank(int threads) {
+  return "tank: {breadth: 0.4, length: 1.0, height: 0.2, depth: 0.06, bottom_z: 0.0,\n"
+         "  sph: {kernel: wendland, walls: ghost, particles: 480, integrator: symplectic,\n"
+         "        density: delta, sound_speed: 20, alpha: 0.05, threads: " + std::to_string(threads) + "}}\n";
+}
+
+// Roll of 12 deg at the first natural frequency, ramped over one period; intervals of T/40.
+void shake(SphTank& tank, int intervals) {
+  const double w = tank.natural_frequency(), T = 2 * std::acos(-1.0) / w;
+  const sphtest::RampedSine motion{12.0 * std::acos(-1.0) / 180.0, w, T};
+  slosh::RollMotion a = motion.at(0.0);
+  for (int k = 1; k <= intervals; ++k) {
+    const slosh::RollMotion b = motion.at(k * T / 40);
+    tank.advance(a, b);
+    a = b;
+  }
+}
+
+}  // namespace
+
+TEST_CASE("SPH particles never leave the tank in violent resonant sloshing with roof impacts", "[sph]") {
+  SphTank tank(sphtest::settings_from_yaml(violent_tank(1)));
+  // The solver throws TankModelError naming the particle the moment one leaves.
+  REQUIRE_NOTHROW(shake(tank, 160));  // 4 periods
+  const SphSystem& s = tank.system();
+  double z_max = -1e9, v_max = 0;
+  for (std::size_t i = 0; i < s.fluid().size(); ++i) {
+    REQUIRE(s.geometry().inside(s.fluid().y[i], s.fluid().z[i]));
+    z_max = std::max(z_max, s.fluid().z[i]);
+  }
+  v_max = s.measure().max_speed;
+  INFO("highest particle " << z_max << " m (roof at " << s.geometry().z_roof << " m), max speed " << v_max
+                           << " m/s, sqrt(g d) = " << std::sqrt(9.81 * 0.06) << " m/s");
+  // It was violent: speeds well above the linear wave's.
+  CHECK(v_max > std::sqrt(9.81 * 0.06));
+}
+
+TEST_CASE("SPH results are bitwise identical on 1 and 2 threads", "[sph][threads]") {
+  SphTank one(sphtest::settings_from_yaml(violent_tank(1)));
+  SphTank two(sphtest::settings_from_yaml(violent_tank(2)));
+  shake(one, 30);  // 3/4 of a period, into the first impacts
+  shake(two, 30);
+  const ParticleArrays& a = one.system().fluid();
+  const ParticleArrays& b = two.system().fluid();
+  REQUIRE(a.size() == b.size());
+  REQUIRE(one.system().steps() == two.system().steps());
+  const std::size_t bytes = a.size() * sizeof(double);
+  CHECK(std::memcmp(a.y.data(), b.y.data(), bytes) == 0);
+  CHECK(std::memcmp(a.z.data(), b.z.data(), bytes) == 0);
+  CHECK(std::memcmp(a.vy.data(), b.vy.data(), bytes) == 0);
+  CHECK(std::memcmp(a.vz.data(), b.vz.data(), bytes) == 0);
+  CHECK(std::memcmp(a.rho.data(), b.rho.data(), bytes) == 0);
+  const double m1 = one.moment_kinematic(), m2 = two.moment_kinematic();
+  const double f1 = one.moment_force(), f2 = two.moment_force();
+  CHECK(std::memcmp(&m1, &m2, sizeof m1) == 0);
+  CHECK(std::memcmp(&f1, &f2, sizeof f1) == 0);
+}
