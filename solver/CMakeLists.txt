@@ -13,7 +13,7 @@ add_library(solver
 target_include_directories(solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(solver PUBLIC shipdynamics)
 # The pair loop dominates the run time: optimise it fully even in other build types.
-target_compile_options(solver PRIVATE -O3)
+target_compile_options(solver PRIVATE -O3 -ffast-math -fno-finite-math-only)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(solver PUBLIC OpenMP::OpenMP_CXX)
 endif()

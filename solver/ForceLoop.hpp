@@ -2,11 +2,11 @@
 // The pair loop of weakly compressible SPH (sph.md "Equations"), templated
 // over the kernel and the viscosity so that both are inlined.
 //
-// Gather form: each target particle sums over its own neighbours and writes
-// only its own results, so the loop runs in parallel without atomics and the
-// sums are taken in the same (cell) order for any number of threads: results
-// are bitwise independent of the thread count. The price is that each pair is
-// evaluated from both sides.
+// Symmetric form: each pair is evaluated once and its terms are added to both
+// particles. Determinism: the cell rows are cut into a fixed number of bands,
+// each summed by one thread into its own accumulator in cell order, and the
+// bands are added in a fixed order, so results are bitwise independent of
+// the number of threads.
 //
 // For target a and source b (r_ab = r_a - r_b, F = (1/r) dW/dr):
 //   drho_a/dt += m_b v_ab . r_ab F                                   (continuity)
@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace slosh::sph {
 
@@ -35,75 +36,156 @@ class ForceLoop final : public ForceModel {
 
   void evaluate(const SourceParticles& src, const CellList& cells, const PairSettings& s,
                 ParticleRates& rates, BoundaryRates& brates) const override {
-    const long n = static_cast<long>(src.size());
+    const std::size_t n = src.size();
     const Real supp2 = kernel_.support() * kernel_.support();
     const Real inv_wdx = 1.0 / kernel_.W(s.dx);
     const Real eta2 = 0.01 * s.h * s.h;
     const Real diff_k = 2.0 * s.delta * s.h * s.sound_speed;
-    const Real hydro_k = s.rho0 / (s.sound_speed * s.sound_speed);  // rho^H_a - rho^H_b = hydro_k g . r_ab
-    const bool need_w = s.xsph || s.tensile;
+    const bool diffusion = diff_k != 0.0;
+    // rho^H_a - rho^H_b = (rho0 / c_s^2) g . r_ab: the hydrostatic density difference (linearised EOS).
+    const Real hgy = s.rho0 / (s.sound_speed * s.sound_speed) * s.g.y;
+    const Real hgz = s.rho0 / (s.sound_speed * s.sound_speed) * s.g.z;
+    const bool need_w = s.xsph || s.tensile, xsph = s.xsph, tensile = s.tensile;
+    const Real xsph_k = 2.0 * s.xsph_eps;
     const Real* Y = src.y.data();
     const Real* Z = src.z.data();
     const Real* VY = src.vy.data();
     const Real* VZ = src.vz.data();
     const Real* RHO = src.rho.data();
+    const Real* IRHO = src.inv_rho.data();
     const Real* POR = src.p_over_rho2.data();
     const Real* TEN = src.tensile.data();
     const Real* M = src.m.data();
     const SourceKind* KIND = src.kind.data();
 
+    // Symmetric pair evaluation: each pair once, its terms added to both
+    // particles. The cell rows are cut into kBlocks fixed bands, each summed
+    // into its own accumulator by one thread and the bands added in a fixed
+    // order, so the result does not depend on the number of threads.
+    const int nz = cells.cells_z();
+    for (auto& acc : acc_) acc.assign(n);
+#pragma omp parallel for schedule(static, 1) num_threads(s.threads)
+    for (int blk = 0; blk < kBlocks; ++blk) {
+      Accumulator& A = acc_[blk];
+      const int row0 = nz * blk / kBlocks, row1 = nz * (blk + 1) / kBlocks;  // [row0, row1)
+      if (row0 >= row1) continue;
+      const std::size_t a0 = cells.row_begin(0, row0), a1 = cells.row_end(cells.cells_y() - 1, row1 - 1);
+      std::uint32_t list[kChunk];
+      for (std::size_t a = a0; a < a1; ++a) {
+        const SourceKind ka = KIND[a];
+        const bool fa = ka == SourceKind::Fluid;
+        const Real ya = Y[a], za = Z[a], vya = VY[a], vza = VZ[a];
+        const Real rhoa = RHO[a], pa = POR[a], ta = TEN[a], ma = M[a], irhoa = IRHO[a];
+        int cy0, cy1, cz0, cz1;
+        cells.stencil(ya, za, cy0, cy1, cz0, cz1);
+        Real ay = 0, az = 0, drho = 0, xy = 0, xz = 0, sig = A.sig[a];
+        int cnt = 0;
+        // Pass 2: the pair terms of the collected partners b > a.
+        auto pairs = [&]() __attribute__((always_inline)) {
+          for (int k = 0; k < cnt; ++k) {
+            const std::size_t b = list[k];
+            const SourceKind kb = KIND[b];
+            const bool fb = kb == SourceKind::Fluid;
+            if (!fa && !fb) continue;  // wall-wall pairs do nothing
+            const Real dy = ya - Y[b], dz = za - Z[b];
+            const Real r2 = dy * dy + dz * dz;
+            const Real r = std::sqrt(r2);
+            const Real F = kernel_.F(r);
+            const Real dvy = vya - VY[b], dvz = vza - VZ[b];
+            const Real vr = dvy * dy + dvz * dz;
+            const Real mb = M[b];
+            const Real inv_r2e = 1.0 / (r2 + eta2);
+            const Real cont = vr * F;  // continuity: drho_a += m_b cont, drho_b += m_a cont
+            const Real sg = std::abs(vr) * inv_r2e;
+            if (!fa || !fb) {
+              // Fluid with a ghost or a boundary particle: pressure and continuity
+              // for the fluid particle; a boundary particle integrates its density.
+              const bool boundary_partner = (fa ? kb : ka) == SourceKind::Boundary;
+              Real pterm = pa + POR[b];
+              if (tensile) {
+                const Real f = kernel_.W(r) * inv_wdx, f2 = f * f;
+                pterm += (ta + TEN[b]) * f2 * f2;
+              }
+              const Real c = pterm * F;
+              if (fa) {
+                drho += mb * cont;
+                ay -= mb * c * dy;
+                az -= mb * c * dz;
+                sig = sg > sig ? sg : sig;
+                if (boundary_partner) A.drho[b] += ma * cont;
+              } else {
+                A.drho[b] += ma * cont;
+                A.ay[b] += ma * c * dy;
+                A.az[b] += ma * c * dz;
+                A.sig[b] = sg > A.sig[b] ? sg : A.sig[b];
+                if (boundary_partner) drho += mb * cont;
+              }
+              continue;
+            }
+            // Fluid-fluid pair.
+            Real w = 0.0;
+            if (need_w) w = kernel_.W(r);
+            Real pterm = pa + POR[b] + visc_.Pi(vr, inv_r2e, rhoa, RHO[b]);
+            if (tensile) {
+              const Real f = w * inv_wdx, f2 = f * f;
+              pterm += (ta + TEN[b]) * f2 * f2;
+            }
+            const Real c = pterm * F;
+            Real da = mb * cont, db = ma * cont;
+            if (diffusion) {
+              const Real rhoT = (rhoa - RHO[b]) - (hgy * dy + hgz * dz);
+              const Real d = diff_k * rhoT * r2 * F * inv_r2e;
+              da += d * mb * IRHO[b];
+              db -= d * ma * irhoa;
+            }
+            drho += da;
+            A.drho[b] += db;
+            ay -= mb * c * dy;
+            az -= mb * c * dz;
+            A.ay[b] += ma * c * dy;
+            A.az[b] += ma * c * dz;
+            if (xsph) {
+              const Real cx = xsph_k * w / (rhoa + RHO[b]);
+              xy -= cx * mb * dvy;
+              xz -= cx * mb * dvz;
+              A.xy[b] += cx * ma * dvy;
+              A.xz[b] += cx * ma * dvz;
+            }
+            sig = sg > sig ? sg : sig;
+            A.sig[b] = sg > A.sig[b] ? sg : A.sig[b];
+          }
+          cnt = 0;
+        };
+        // Pass 1: partners b > a within the support, in cell order (rows below
+        // the particle's own hold only b < a).
+        for (int row = std::max(cz0, cells.cell_z(za)); row <= cz1; ++row) {
+          std::size_t b = cells.row_begin(cy0, row);
+          if (b <= a) b = a + 1;
+          for (const std::size_t e = cells.row_end(cy1, row); b < e; ++b) {
+            const Real dy = ya - Y[b], dz = za - Z[b];
+            list[cnt] = static_cast<std::uint32_t>(b);
+            cnt += dy * dy + dz * dz < supp2;
+            if (cnt == kChunk) pairs();
+          }
+        }
+        pairs();
+        A.ay[a] += ay;
+        A.az[a] += az;
+        A.drho[a] += drho;
+        A.xy[a] += xy;
+        A.xz[a] += xz;
+        A.sig[a] = sig;
+      }
+    }
+    // Fixed-order reduction of the bands into the rates.
 #pragma omp parallel for schedule(static) num_threads(s.threads)
-    for (long a = 0; a < n; ++a) {
+    for (long a = 0; a < static_cast<long>(n); ++a) {
       const SourceKind ka = KIND[a];
       if (ka == SourceKind::Ghost) continue;
-      const Real ya = Y[a], za = Z[a], vya = VY[a], vza = VZ[a], rhoa = RHO[a];
-      const Real pa = POR[a], ta = TEN[a];
       Real ay = 0, az = 0, drho = 0, xy = 0, xz = 0, sig = 0;
-      const int cy = cells.cell_y(ya), cz = cells.cell_z(za);
-      const int cy0 = std::max(cy - 1, 0), cy1 = std::min(cy + 1, cells.cells_y() - 1);
-      const int cz0 = std::max(cz - 1, 0), cz1 = std::min(cz + 1, cells.cells_z() - 1);
-      for (int row = cz0; row <= cz1; ++row) {
-        const std::size_t e = cells.row_end(cy1, row);
-        for (std::size_t b = cells.row_begin(cy0, row); b < e; ++b) {
-          const Real dy = ya - Y[b], dz = za - Z[b];
-          const Real r2 = dy * dy + dz * dz;
-          if (r2 >= supp2 || static_cast<long>(b) == a) continue;
-          const SourceKind kb = KIND[b];
-          if (ka == SourceKind::Boundary && kb != SourceKind::Fluid) continue;
-          const Real r = std::sqrt(r2);
-          const Real F = kernel_.F(r);
-          const Real dvy = vya - VY[b], dvz = vza - VZ[b];
-          const Real vr = dvy * dy + dvz * dz;
-          const Real mb = M[b];
-          drho += mb * vr * F;
-          if (ka == SourceKind::Boundary) continue;  // boundary particles: continuity only
-          const bool fluid_pair = kb == SourceKind::Fluid;
-          Real w = 0.0;
-          if (need_w) w = kernel_.W(r);
-          Real pterm = pa + POR[b];
-          if (s.tensile) {
-            const Real f = w * inv_wdx;
-            const Real f2 = f * f;
-            pterm += (ta + TEN[b]) * f2 * f2;
-          }
-          if (fluid_pair) {
-            pterm += visc_.Pi(vr, r2, rhoa, RHO[b]);
-            if (s.xsph) {
-              const Real c = s.xsph_eps * mb * w / (0.5 * (rhoa + RHO[b]));
-              xy -= c * dvy;
-              xz -= c * dvz;
-            }
-            if (diff_k != 0.0) {
-              const Real rhoT = (rhoa - RHO[b]) - hydro_k * (s.g.y * dy + s.g.z * dz);
-              drho += diff_k * (mb / RHO[b]) * rhoT * r2 * F / (r2 + eta2);
-            }
-          }
-          const Real c = mb * pterm * F;
-          ay -= c * dy;
-          az -= c * dz;
-          const Real sg = std::abs(vr) / r2;
-          sig = sg > sig ? sg : sig;
-        }
+      for (const Accumulator& A : acc_) {
+        ay += A.ay[a], az += A.az[a], drho += A.drho[a], xy += A.xy[a], xz += A.xz[a];
+        sig = A.sig[a] > sig ? A.sig[a] : sig;
       }
       const std::size_t i = src.index[static_cast<std::size_t>(a)];
       if (ka == SourceKind::Boundary) {
@@ -131,9 +213,8 @@ class ForceLoop final : public ForceModel {
       // Moment matrix A = sum_b W V_b [1, dy, dz]^T [1, dy, dz] (dy = y_b - y_a), self included.
       const Real va = src.m[a] / src.rho[a];
       Real a00 = w0 * va, a01 = 0, a02 = 0, a11 = 0, a12 = 0, a22 = 0, sum_mw = w0 * src.m[a];
-      const int cy = cells.cell_y(ya), cz = cells.cell_z(za);
-      const int cy0 = std::max(cy - 1, 0), cy1 = std::min(cy + 1, cells.cells_y() - 1);
-      const int cz0 = std::max(cz - 1, 0), cz1 = std::min(cz + 1, cells.cells_z() - 1);
+      int cy0, cy1, cz0, cz1;
+      cells.stencil(ya, za, cy0, cy1, cz0, cz1);
       for (int row = cz0; row <= cz1; ++row)
         for (std::size_t b = cells.row_begin(cy0, row), e = cells.row_end(cy1, row); b < e; ++b) {
           const Real dy = src.y[b] - ya, dz = src.z[b] - za;
@@ -182,9 +263,8 @@ class ForceLoop final : public ForceModel {
       if (src.kind[a] != SourceKind::Fluid) continue;
       const Real ya = src.y[a], za = src.z[a];
       if (ya < y0 || ya >= y1 || za < z0 || za >= z1) continue;
-      const int cy = cells.cell_y(ya), cz = cells.cell_z(za);
-      const int cy0 = std::max(cy - 1, 0), cy1 = std::min(cy + 1, cells.cells_y() - 1);
-      const int cz0 = std::max(cz - 1, 0), cz1 = std::min(cz + 1, cells.cells_z() - 1);
+      int cy0, cy1, cz0, cz1;
+      cells.stencil(ya, za, cy0, cy1, cz0, cz1);
       for (int row = cz0; row <= cz1; ++row)
         for (std::size_t b = cells.row_begin(cy0, row), e = cells.row_end(cy1, row); b < e; ++b) {
           if (src.kind[b] == SourceKind::Fluid) continue;
@@ -201,9 +281,8 @@ class ForceLoop final : public ForceModel {
 
   bool pressure_at(const SourceParticles& src, const CellList& cells, Vec2 pt, Real& p_out) const override {
     const Real supp2 = kernel_.support() * kernel_.support();
-    const int cy = cells.cell_y(pt.y), cz = cells.cell_z(pt.z);
-    const int cy0 = std::max(cy - 1, 0), cy1 = std::min(cy + 1, cells.cells_y() - 1);
-    const int cz0 = std::max(cz - 1, 0), cz1 = std::min(cz + 1, cells.cells_z() - 1);
+    int cy0, cy1, cz0, cz1;
+    cells.stencil(pt.y, pt.z, cy0, cy1, cz0, cz1);
     Real sw = 0, swp = 0;
     for (int row = cz0; row <= cz1; ++row)
       for (std::size_t b = cells.row_begin(cy0, row), e = cells.row_end(cy1, row); b < e; ++b) {
@@ -220,8 +299,18 @@ class ForceLoop final : public ForceModel {
   }
 
  private:
+  // Per-band sums of the symmetric pair loop, by sorted source index.
+  struct Accumulator {
+    std::vector<Real> ay, az, drho, xy, xz, sig;
+    void assign(std::size_t n) {
+      for (auto* v : {&ay, &az, &drho, &xy, &xz, &sig}) v->assign(n, 0.0);
+    }
+  };
+  static constexpr int kBlocks = 4;  // fixed: the sums must not depend on the thread count
+  static constexpr int kChunk = 256;
   Kernel kernel_;
   Viscosity visc_;
+  mutable std::vector<Accumulator> acc_ = std::vector<Accumulator>(kBlocks);
 };
 
 }  // namespace slosh::sph

@@ -17,7 +17,7 @@ std::unique_ptr<ForceModel> with_viscosity(const std::string& viscosity, Real h,
   if (viscosity == MonaghanViscosity::name)
     return std::make_unique<ForceLoop<K, MonaghanViscosity>>(K(h), MonaghanViscosity(param, c, h));
   if (viscosity == ClearyViscosity::name)
-    return std::make_unique<ForceLoop<K, ClearyViscosity>>(K(h), ClearyViscosity(param, h));
+    return std::make_unique<ForceLoop<K, ClearyViscosity>>(K(h), ClearyViscosity(param));
   throw std::invalid_argument("unknown SPH viscosity '" + viscosity + "'");
 }
 

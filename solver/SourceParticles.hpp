@@ -17,6 +17,7 @@ enum class SourceKind : std::uint8_t { Fluid = 0, Ghost = 1, Boundary = 2 };
 struct SourceParticles {
   std::vector<Real> y, z, vy, vz, rho, p;
   std::vector<Real> p_over_rho2;  ///< P / rho^2 (momentum equation)
+  std::vector<Real> inv_rho;      ///< 1 / rho
   std::vector<Real> tensile;      ///< R = eps_t |P| / rho^2 where P < 0, else 0 (Monaghan 2000)
   std::vector<Real> m;            ///< kg/m
   std::vector<SourceKind> kind;
@@ -24,12 +25,12 @@ struct SourceParticles {
 
   std::size_t size() const { return y.size(); }
   void clear() {
-    for (auto* v : {&y, &z, &vy, &vz, &rho, &p, &p_over_rho2, &tensile, &m}) v->clear();
+    for (auto* v : {&y, &z, &vy, &vz, &rho, &p, &p_over_rho2, &inv_rho, &tensile, &m}) v->clear();
     kind.clear();
     index.clear();
   }
   void reserve(std::size_t n) {
-    for (auto* v : {&y, &z, &vy, &vz, &rho, &p, &p_over_rho2, &tensile, &m}) v->reserve(n);
+    for (auto* v : {&y, &z, &vy, &vz, &rho, &p, &p_over_rho2, &inv_rho, &tensile, &m}) v->reserve(n);
     kind.reserve(n);
     index.reserve(n);
   }
@@ -49,9 +50,11 @@ struct SourceParticles {
   void finalize(Real tensile_eps) {
     const std::size_t n = size();
     p_over_rho2.resize(n);
+    inv_rho.resize(n);
     tensile.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-      const Real r2 = 1.0 / (rho[i] * rho[i]);
+      inv_rho[i] = 1.0 / rho[i];
+      const Real r2 = inv_rho[i] * inv_rho[i];
       p_over_rho2[i] = p[i] * r2;
       tensile[i] = p[i] < 0.0 ? -tensile_eps * p[i] * r2 : 0.0;
     }
@@ -59,7 +62,7 @@ struct SourceParticles {
   /// this = other permuted by order (this[k] = other[order[k]]).
   void gather(const SourceParticles& o, const std::vector<std::size_t>& order) {
     const std::size_t n = order.size();
-    for (auto* v : {&y, &z, &vy, &vz, &rho, &p, &p_over_rho2, &tensile, &m}) v->resize(n);
+    for (auto* v : {&y, &z, &vy, &vz, &rho, &p, &p_over_rho2, &inv_rho, &tensile, &m}) v->resize(n);
     kind.resize(n);
     index.resize(n);
     for (std::size_t k = 0; k < n; ++k) {
@@ -71,6 +74,7 @@ struct SourceParticles {
       rho[k] = o.rho[i];
       p[k] = o.p[i];
       p_over_rho2[k] = o.p_over_rho2[i];
+      inv_rho[k] = o.inv_rho[i];
       tensile[k] = o.tensile[i];
       m[k] = o.m[i];
       kind[k] = o.kind[i];

@@ -2,7 +2,7 @@
 // Viscous pair terms Pi_ab of the momentum equation (sph.md "Viscosity"):
 //   dv_a/dt -= sum_b m_b Pi_ab grad_a W_ab.
 // Template parameters of the force loop (inlined, no virtual call per pair).
-// vr = v_ab . r_ab, r2 = |r_ab|^2.
+// vr = v_ab . r_ab, inv_r2e = 1 / (|r_ab|^2 + 0.01 h^2) (shared with other pair terms).
 
 #include "solver/Types.hpp"
 
@@ -13,15 +13,14 @@ namespace slosh::sph {
 class MonaghanViscosity {
  public:
   static constexpr const char* name = "artificial";
-  MonaghanViscosity(Real alpha, Real sound_speed, Real h)
-      : k_(-alpha * sound_speed * h), eta2_(0.01 * h * h) {}
-  Real Pi(Real vr, Real r2, Real rho_a, Real rho_b) const {
+  MonaghanViscosity(Real alpha, Real sound_speed, Real h) : k_(-2.0 * alpha * sound_speed * h) {}
+  Real Pi(Real vr, Real inv_r2e, Real rho_a, Real rho_b) const {
     if (vr >= 0.0) return 0.0;
-    return k_ * vr / ((r2 + eta2_) * 0.5 * (rho_a + rho_b));
+    return k_ * vr * inv_r2e / (rho_a + rho_b);  // rho_ab = (rho_a + rho_b)/2
   }
 
  private:
-  Real k_, eta2_;
+  Real k_;
 };
 
 /// Cleary (1998) "real" viscosity, a consistent estimate of mu lap(v) / rho:
@@ -30,13 +29,11 @@ class MonaghanViscosity {
 class ClearyViscosity {
  public:
   static constexpr const char* name = "cleary";
-  ClearyViscosity(Real dynamic_viscosity, Real h) : k_(-8.0 * dynamic_viscosity), eta2_(0.01 * h * h) {}
-  Real Pi(Real vr, Real r2, Real rho_a, Real rho_b) const {
-    return k_ * vr / ((r2 + eta2_) * rho_a * rho_b);
-  }
+  explicit ClearyViscosity(Real dynamic_viscosity) : k_(-8.0 * dynamic_viscosity) {}
+  Real Pi(Real vr, Real inv_r2e, Real rho_a, Real rho_b) const { return k_ * vr * inv_r2e / (rho_a * rho_b); }
 
  private:
-  Real k_, eta2_;
+  Real k_;
 };
 
 }  // namespace slosh::sph

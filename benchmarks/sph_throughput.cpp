@@ -1,0 +1,119 @@
+// SPH throughput on a forced-roll scene: runs the scene's tank through its
+// prescribed roll (first frequency of `forced:`) and prints the basis of the
+// comparison (particles, steps, force evaluations, threads, build flags) and
+// the figures: wall time per simulated second, particle force evaluations per
+// wall second, particle-steps per wall second (fluid + wall particles, one
+// step counting once, as in the peer benchmark).
+//
+//   sph_throughput SCENE.yaml [--duration S] [--threads N] [--walls NAME] [--density NAME]
+
+#include "shipdynamics/SceneSection.hpp"
+#include "solver/SphScene.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#ifndef SLOSH_BUILD_FLAGS
+#define SLOSH_BUILD_FLAGS "unknown"
+#endif
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::cerr << "usage: sph_throughput SCENE.yaml [--duration S] [--threads N] [--walls NAME] [--density NAME]\n";
+    return 2;
+  }
+  try {
+    const std::string path = argv[1];
+    YAML::Node root = YAML::LoadFile(path);
+    double duration = 0;
+    for (int i = 2; i + 1 < argc; i += 2) {
+      const std::string k = argv[i], v = argv[i + 1];
+      if (k == "--duration") duration = std::atof(v.c_str());
+      else if (k == "--threads") root["tank"]["sph"]["threads"] = std::atoi(v.c_str());
+      else if (k == "--walls") {
+        root["tank"]["sph"]["walls"] = v;
+        if (v != "dynamic") root["tank"]["sph"].remove("boundary_layers");
+      } else if (k == "--density") {
+        root["tank"]["sph"]["density"] = v;
+        if (v != "delta") root["tank"]["sph"].remove("delta");
+      } else throw std::runtime_error("unknown option " + k);
+    }
+    std::ostringstream text;
+    text << root;
+    slosh::SceneSection scene = slosh::SceneSection::load_string(text.str(), path);
+    slosh::ShipSite site;
+    site.on_ship = false;
+    slosh::SceneSection env = scene.optional_section("environment");
+    site.rho = env.number("density", 1000.0, slosh::Range::positive(), "kg/m^3");
+    site.g = env.number("gravity", 9.81, slosh::Range::positive(), "m/s^2");
+    env.finish();
+    slosh::SceneSection tank = scene.section("tank");
+    if (tank.choice("model", {"sph"}) != "sph") return 2;
+    const slosh::sph::SphTankSettings set = slosh::read_sph_tank_settings(tank, site);
+    slosh::SceneSection forced = scene.section("forced");
+    const double amp = forced.number("amplitude_deg", slosh::Range::positive(), "deg") * M_PI / 180.0;
+    const double omega = forced.numbers("omega", slosh::Range::positive(), "rad/s").at(0);
+    const int periods = forced.integer("periods", slosh::Range::between(1, 100000));
+    const double ramp = forced.number("ramp_periods", 0.0, slosh::Range::non_negative(), "-");
+    forced.finish();
+    scene.finish();
+    const double T = 2 * M_PI / omega;
+    if (duration <= 0) duration = periods * T;
+
+    slosh::sph::SphTank sph(set);
+    const slosh::sph::SphSystem& s = sph.system();
+    auto motion = [&](double t) {
+      const double tr = ramp * T;
+      double r = 1, r1 = 0, r2 = 0;
+      if (tr > 0 && t < tr) {
+        const double c = M_PI / tr;
+        r = 0.5 * (1 - std::cos(c * t)), r1 = 0.5 * c * std::sin(c * t), r2 = 0.5 * c * c * std::cos(c * t);
+      }
+      const double a = amp * std::sin(omega * t), a1 = amp * omega * std::cos(omega * t), a2 = -omega * omega * a;
+      return slosh::RollMotion{t, r * a, r1 * a + r * a1, r2 * a + 2 * r1 * a1 + r * a2};
+    };
+    const double dtc = sph.coupling_interval();
+    const long n_int = static_cast<long>(std::ceil(duration / dtc - 1e-9));
+    const std::size_t n_fluid = s.fluid().size();
+    const std::size_t n_wall = const_cast<slosh::sph::SphSystem&>(s).boundary()
+                                   ? const_cast<slosh::sph::SphSystem&>(s).boundary()->size()
+                                   : 0;
+    const auto ev0 = s.evaluations();
+    const auto start = std::chrono::steady_clock::now();
+    slosh::RollMotion a = motion(0.0);
+    for (long k = 1; k <= n_int; ++k) {
+      const slosh::RollMotion b = motion(std::min(duration, k * dtc));
+      sph.advance(a, b);
+      a = b;
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double evals = static_cast<double>(s.evaluations() - ev0);
+    std::printf("scene                      %s\n", path.c_str());
+    std::printf("kernel/walls/density/integ %s / %s / %s / %s\n", s.force_model().kernel_name().c_str(),
+                s.walls().name().c_str(), s.density_treatment().name().c_str(), s.integrator().name().c_str());
+    std::printf("dx, h, c_s, C_f            %.6g m, %.6g m, %.6g m/s, %.3g\n", s.dx(), s.h(), s.sound_speed(),
+                set.sph.courant);
+    std::printf("fluid + wall particles     %zu + %zu\n", n_fluid, n_wall);
+    std::printf("threads                    %d\n", set.sph.threads);
+    std::printf("build flags                %s\n", SLOSH_BUILD_FLAGS);
+    std::printf("simulated time             %.6g s\n", duration);
+    std::printf("steps                      %ld\n", s.steps());
+    std::printf("force evaluations          %.0f\n", evals);
+    std::printf("wall time                  %.3f s\n", wall);
+    std::printf("wall s per simulated s     %.3f\n", wall / duration);
+    std::printf("particle force evals / s   %.4g\n", evals * n_fluid / wall);
+    std::printf("particle-steps / s         %.4g (fluid + wall)\n", s.steps() * double(n_fluid + n_wall) / wall);
+    std::printf("final moment (kinematic)   %.6g N m\n", sph.moment_kinematic());
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "sph_throughput: " << e.what() << "\n";
+    return 1;
+  }
+}
