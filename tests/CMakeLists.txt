@@ -1,7 +1,8 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
-add_executable(slosh_tests
-  test_main.cpp
+
+# One list per library, kept apart so that work on different tanks does not collide.
+set(ship_tests
   test_scene_section.cpp
   ship/test_bad_input.cpp
   ship/test_forced_roll.cpp
@@ -10,6 +11,9 @@ add_executable(slosh_tests
   ship/test_result_files.cpp
   ship/test_roll_response.cpp
   ship/test_sweep.cpp
+)
+
+set(multimodal_tests
   multimodal/test_multimodal_linear.cpp
   multimodal/test_multimodal_coefficients.cpp
   multimodal/test_multimodal_static.cpp
@@ -19,6 +23,15 @@ add_executable(slosh_tests
   multimodal/test_multimodal_guard.cpp
   multimodal/test_multimodal_alloc.cpp
 )
+
+set(sph_tests
+  sph/test_sph_kernels.cpp
+  sph/test_sph_hydrostatic.cpp
+  sph/test_sph_sloshing.cpp
+  sph/test_sph_robustness.cpp
+)
+
+add_executable(slosh_tests test_main.cpp ${ship_tests} ${multimodal_tests} ${sph_tests})
 target_link_libraries(slosh_tests PRIVATE shipdynamics multimodal solver Catch2::Catch2)
 target_include_directories(slosh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slosh_tests PRIVATE GSL::gsl ${HDF5_C_LIBRARIES})
