@@ -111,7 +111,15 @@ int cmd_compare(const Args& a) {
     }
     std::printf("(np: not periodic within the tolerance after the simulated periods)\nwrote %s/compare.csv\n",
                 dir.c_str());
-    return kOk;
+    int failed = 0;
+    for (std::size_t s = 0; s < scenes.size(); ++s)
+      for (const auto& p : all[s])
+        if (!p.result.run.failure.empty()) {
+          ++failed;
+          std::fprintf(stderr, "slosh compare: %s at omega %.4g rad/s %s\n", labels[s].c_str(), p.result.omega,
+                       p.result.stop_reason.c_str());
+        }
+    return failed ? kSimulationFailed : kOk;
   });
 }
 

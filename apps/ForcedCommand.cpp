@@ -2,6 +2,7 @@
 #include "apps/ResultFiles.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -39,7 +40,7 @@ int cmd_forced(const Args& a) {
 
     CsvTable csv;
     csv.header = {"omega", "moment_amplitude", "phase_lag_deg", "moment_in_phase", "moment_quadrature",
-                  "periodic", "period_spread", "amplitude_deg", "steps", "rhs_evals", "wall_s"};
+                  "periodic", "period_spread", "amplitude_deg", "failed", "steps", "rhs_evals", "wall_s"};
     std::vector<ForcedRollResult> results;
     std::vector<double> walls;
     for (std::size_t i = 0; i < omegas.size(); ++i) {
@@ -50,14 +51,17 @@ int cmd_forced(const Args& a) {
       results.push_back(run_forced_roll(*tank, fs));
       walls.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       const ForcedRollResult& r = results.back();
-      const auto [lo, hi] = std::minmax_element(r.per_period_amplitude.begin(), r.per_period_amplitude.end());
-      const double spread = *hi > 0 ? (*hi - *lo) / *hi : 0.0;
+      double spread = std::nan("");
+      if (!r.per_period_amplitude.empty()) {
+        const auto [lo, hi] = std::minmax_element(r.per_period_amplitude.begin(), r.per_period_amplitude.end());
+        spread = *hi > 0 ? (*hi - *lo) / *hi : 0.0;
+      }
       std::fprintf(stderr, "forced %zu/%zu: omega %.4g rad/s, M_a %.5g N m, eps %.4g deg, periodic %d (%.2f s)\n",
                    i + 1, omegas.size(), r.omega, r.harmonic.amplitude, r.harmonic.phase_lag * 180 / M_PI,
                    r.periodic ? 1 : 0, walls.back());
       csv.add({num(r.omega), num(r.harmonic.amplitude), num(r.harmonic.phase_lag * 180 / M_PI),
                num(r.harmonic.in_phase), num(r.harmonic.quadrature), r.periodic ? "1" : "0", num(spread),
-               num(fs.amplitude * 180 / M_PI), std::to_string(r.stats.steps), std::to_string(r.stats.rhs_evals),
+               num(fs.amplitude * 180 / M_PI), r.failure.empty() ? "0" : "1", std::to_string(r.stats.steps), std::to_string(r.stats.rhs_evals),
                num(walls.back())});
     }
     const std::string dir = a.out_dir();
@@ -81,6 +85,7 @@ int cmd_forced(const Args& a) {
         std::string warn;
         for (const auto& s : r.warnings) warn += s + "\n";
         w.attribute(g, "warnings", warn);
+        w.attribute(g, "failure", r.failure);
         w.stats(g, r.stats);
         w.dataset(g, "per_period_moment_amplitude", r.per_period_amplitude, "N m");
         w.history(g, r.history);
@@ -90,7 +95,13 @@ int cmd_forced(const Args& a) {
     csv.write(dir + "/forced.csv");
     h5.commit();
     std::printf("wrote %s/forced.csv and %s/forced.h5\n", dir.c_str(), dir.c_str());
-    return kOk;
+    int failed = 0;
+    for (const auto& r : results)
+      if (!r.failure.empty()) {
+        ++failed;
+        std::fprintf(stderr, "slosh forced: omega %.4g rad/s failed: %s\n", r.omega, r.failure.c_str());
+      }
+    return failed ? kSimulationFailed : kOk;
   });
 }
 

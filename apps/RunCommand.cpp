@@ -34,8 +34,9 @@ int cmd_run(const Args& a) {
       run = std::move(r.run);
       coeff = r.coeff;
       kind = "regular_wave";
-      std::printf("omega %.6g rad/s: steady roll amplitude %.6g deg (last %d periods), periodic %d\n", omega,
-                  r.steady.amplitude * 180.0 / M_PI, sc.steady.analysis_periods, r.steady.periodic ? 1 : 0);
+      if (r.run.failure.empty())
+        std::printf("omega %.6g rad/s: steady roll amplitude %.6g deg (last %d periods), periodic %d\n", omega,
+                    r.steady.amplitude * 180.0 / M_PI, sc.steady.analysis_periods, r.steady.periodic ? 1 : 0);
     } else {
       if (w_arg) throw UsageError("--omega needs a scene with waves (waves.steepness > 0)");
       DecayRunResult r = run_decay(sc);
@@ -61,6 +62,7 @@ int cmd_run(const Args& a) {
       std::string warn;
       for (const auto& s : run.warnings) warn += s + "\n";
       w.attribute(w.root(), "warnings", warn);
+      w.attribute(w.root(), "failure", run.failure);
       w.stats(w.root(), run.stats);
       w.history(w.group(w.root(), "history"), run.history);
       std::vector<double> et, ep;
@@ -75,6 +77,11 @@ int cmd_run(const Args& a) {
     for (const auto& s : run.warnings) std::fprintf(stderr, "slosh run: warning: %s\n", s.c_str());
     std::printf("wrote %s/run.h5 and %s/run.csv (%zu samples, %ld steps, %ld RHS evaluations)\n", dir.c_str(),
                 dir.c_str(), run.history.rows(), run.stats.steps, run.stats.rhs_evals);
+    if (!run.failure.empty()) {
+      std::fprintf(stderr, "slosh run: simulation failed at t = %.6g s: %s (the files hold the history up to there)\n",
+                   run.t_end, run.failure.c_str());
+      return kSimulationFailed;
+    }
     return kOk;
   });
 }

@@ -51,7 +51,7 @@ int cmd_sweep(const Args& a) {
                    r.periods_run, p.wall_s);
     });
     CsvTable csv;
-    csv.header = {"omega", "roll_amplitude_deg", "periodic", "period_spread", "periods_run", "stopped_early",
+    csv.header = {"omega", "roll_amplitude_deg", "periodic", "period_spread", "periods_run", "stopped_early", "failed",
                   "A44", "B44", "alpha0", "hydro_extrapolated", "steps", "rhs_evals", "error_test_failures",
                   "wall_s"};
     std::vector<WaveRunResult> results;
@@ -62,7 +62,7 @@ int cmd_sweep(const Args& a) {
       walls.push_back(p.wall_s);
       csv.add({num(r.omega), num(r.steady.amplitude * 180 / M_PI), r.steady.periodic ? "1" : "0",
                num(r.steady.spread), std::to_string(r.periods_run), r.run.stopped_early ? "1" : "0",
-               num(r.coeff.A44), num(r.coeff.B44), num(r.coeff.alpha0), r.coeff.extrapolated ? "1" : "0",
+               r.run.failure.empty() ? "0" : "1", num(r.coeff.A44), num(r.coeff.B44), num(r.coeff.alpha0), r.coeff.extrapolated ? "1" : "0",
                std::to_string(r.run.stats.steps), std::to_string(r.run.stats.rhs_evals),
                std::to_string(r.run.stats.error_test_failures), num(p.wall_s)});
     }
@@ -113,7 +113,13 @@ int cmd_sweep(const Args& a) {
     for (const auto& r : results)
       std::printf("%8.4f      %12.6f        %d\n", r.omega, r.steady.amplitude * 180 / M_PI, r.steady.periodic ? 1 : 0);
     std::printf("wrote %s/sweep.csv and %s/sweep.h5\n", dir.c_str(), dir.c_str());
-    return kOk;
+    int failed = 0;
+    for (const auto& r : results)
+      if (!r.run.failure.empty()) {
+        ++failed;
+        std::fprintf(stderr, "slosh sweep: omega %.4g rad/s %s\n", r.omega, r.stop_reason.c_str());
+      }
+    return failed ? kSimulationFailed : kOk;
   });
 }
 

@@ -120,6 +120,10 @@ RollRunResult CoupledRoll::run(double t_end, double phi0, double phi_dot0) {
   auto next_couple = [&] { return stepped ? std::min(t_end, k_couple * dt_c) : t_end; };
   const double eps = 1e-12 * std::max(1.0, t_end);
 
+  // A failure during the run (a tank leaving its model's range, a capsize
+  // beyond the GZ table, the solver giving up) ends it where it happened; the
+  // result keeps everything up to there and says why in `failure`.
+  try {
   while (t < t_end - eps) {
     const double target = std::min(next_sample(), next_couple());
     const OdeSolver::Event ev = solver.advance(target, t, y.data());
@@ -157,7 +161,10 @@ RollRunResult CoupledRoll::run(double t_end, double phi0, double phi_dot0) {
       ++k_sample;
     }
   }
-  r.t_end = t;
+  } catch (const std::exception& e) {
+    r.failure = e.what();
+  }
+  r.t_end = r.history.rows() ? r.history.columns[0].back() : 0.0;
   r.stats = solver.stats();
   r.tank_seconds = tank_.advance_seconds();
   r.warnings = tank_.warnings();

@@ -69,6 +69,7 @@ struct RollRunResult {
   SolverStats stats;
   double t_end = 0.0;
   bool stopped_early = false;  ///< stop() ended the run before t_end
+  std::string failure;         ///< empty, or why the run ended before t_end (history kept up to there)
   long coupling_steps = 0;  ///< advance() calls of a sub-stepped tank
   double tank_seconds = 0.0;
   std::vector<std::string> warnings;

@@ -79,6 +79,7 @@ ForcedRollResult run_forced_roll(TankModel& tank, const ForcedRollSettings& s) {
     if (s.progress) s.progress(t, t_total);
   };
 
+  try {
   if (n > 0) {
     OdeSolver solver(2 * n, s.solver, [&](double t, const double* yy, double* yd) {
       const RollMotion m = forced_motion(s, t);
@@ -109,6 +110,14 @@ ForcedRollResult run_forced_roll(TankModel& tank, const ForcedRollSettings& s) {
     }
   }
 
+  } catch (const std::exception& e) {
+    // A tank that left its model's range (or a solver failure): keep the
+    // history up to there and say why; no harmonic is computed.
+    r.failure = e.what();
+    r.warnings = tank.warnings();
+    r.harmonic.amplitude = r.harmonic.phase_lag = r.harmonic.in_phase = r.harmonic.quadrature = std::nan("");
+    return r;
+  }
   const auto& t = r.history.column("t");
   const auto& M = r.history.column("moment");
   const double t_end = samples * dt;

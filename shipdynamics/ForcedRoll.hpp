@@ -53,6 +53,7 @@ struct ForcedRollResult {
   History history;  ///< t, theta, theta_dot, theta_ddot, moment, tank channels
   SolverStats stats;
   std::vector<std::string> warnings;
+  std::string failure;  ///< empty, or why the run ended early (history kept up to there)
 };
 
 /// The prescribed motion at t.

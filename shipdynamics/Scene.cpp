@@ -189,8 +189,15 @@ WaveRunResult run_wave(const RollScene& sc, double omega, const std::function<vo
     };
   }
   r.run = integrate(sc, eq, st.periods * T, T / sc.samples_per_period, cs);
+  r.periods_run = static_cast<int>(std::floor(r.run.t_end / T + 1e-9));
+  if (!r.run.failure.empty()) {
+    r.steady.amplitude = std::nan("");
+    r.steady.spread = std::nan("");
+    r.steady.periodic = false;
+    r.stop_reason = "failed at t = " + std::to_string(r.run.t_end) + " s: " + r.run.failure;
+    return r;
+  }
   r.steady = steady_amplitude(r.run, T, st.analysis_periods, st.periodic_tolerance);
-  r.periods_run = static_cast<int>(std::lround(r.run.t_end / T));
   char why[200];
   if (r.run.stopped_early)
     std::snprintf(why, sizeof why, "periodic after %d periods: last %d per-period amplitudes within %g", r.periods_run,

@@ -225,3 +225,32 @@ TEST_CASE("StaggeredCouplingConvergesToTheImplicitSystemAsTheIntervalShrinks", "
     CHECK(err[3] < (p == LoadPredictor::Linear ? 1e-4 : 1e-2));
   }
 }
+
+namespace {
+/// A tank that leaves its model's range at a given time.
+class FailingTank final : public TankModel {
+ public:
+  explicit FailingTank(double t_fail) : t_fail_(t_fail) {}
+  std::string kind() const override { return "failing"; }
+  void load(const RollMotion&, const double*, const double*, TankLoad& out) const override {
+    out.inertia = 0.0;
+    out.moment = 0.0;
+  }
+  void check(const RollMotion& m, const double*, const double*) const override {
+    if (m.t > t_fail_) throw TankModelError("test tank: out of range at t = " + std::to_string(m.t));
+  }
+ private:
+  double t_fail_;
+};
+}  // namespace
+
+TEST_CASE("RunThatFailsKeepsItsHistoryAndSaysWhy", "[ship][coupling]") {
+  const Ship s = test::barge();
+  const RollEquation eq(s, s.hydro.at(6.14), RegularWave{6.14, 7.35e-3, {}});
+  FailingTank tank(2.0);
+  const RollRunResult r = simulate(eq, tank, 10.0, 0.0);
+  CHECK_THAT(r.failure, Catch::Contains("out of range"));
+  CHECK(r.t_end <= 2.0 + 1e-12);
+  CHECK(r.t_end > 1.98);
+  CHECK(r.history.rows() == static_cast<std::size_t>(std::lround(r.t_end / 0.01)) + 1);
+}
