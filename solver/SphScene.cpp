@@ -54,7 +54,7 @@ sph::SphTankSettings read_sph_tank_settings(SceneSection& tank, const ShipSite& 
   const std::string mm = p.choice("moment_method", {"kinematic", "force"}, "kinematic");
   out.moment_method = mm == "force" ? sph::MomentMethod::Force : sph::MomentMethod::Kinematic;
   s.resort_interval = p.integer("resort_interval", 50, Range::between(0, 1000000));
-  s.density_band = p.number("density_band", 0.2, Range{0.0, 1.0, true, false}, "-");
+  s.density_band = p.number("density_band", 0.3, Range{0.0, 1.0, true, false}, "-");
   s.initial_wave = p.number("initial_wave", 0.0, Range::between(-0.5 * s.depth, 0.5 * s.depth), "m");
   p.finish();
   tank.finish();

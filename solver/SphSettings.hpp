@@ -43,7 +43,7 @@ struct SphSettings {
   // Run control
   int threads = 1;
   int resort_interval = 50;                  ///< steps between re-sorting the fluid arrays by cell
-  Real density_band = 0.2;                   ///< |rho/rho0 - 1| beyond this is an error
+  Real density_band = 0.3;                   ///< |rho/rho0 - 1| beyond this is an error (the peer code drops particles outside 700-1300 kg/m^3)
   Real initial_wave = 0.0;                   ///< m, amplitude a of a free mode-1 standing wave, flat at t = 0
 };
 

@@ -1,0 +1,37 @@
+# Reference tank B (forced-tanks.md), case 3: section of an LNG membrane tank,
+# model scale 1/50, 900 x 508 mm, 62 mm long, water depth 299 mm, rolled 4 deg
+# about the centre of its bottom (SPHERIC test 10). Settings of the reference
+# study for wall pressure (sph.md, tank B column): about 9300 fluid particles,
+# renormalised Gaussian kernel, ghost walls, MLS re-initialisation every 20
+# steps, RK4 with C_f = 2, c_s = 15 m/s, Cleary viscosity at Re = U B / nu = 1e4
+# with U = 2 B / T1 (T1 = 1.2163 s from linear theory: nu = 0.0001332 m^2/s),
+# tensile correction, no XSPH.
+# Not yet in this scene: the still-water-level wall sensor
+# (pressure sensors are not implemented yet; docs/sph.md).
+environment: {density: 1000, gravity: 9.81}
+tank:
+  model: sph
+  breadth: 0.9
+  height: 0.508
+  length: 0.062
+  depth: 0.299
+  bottom_z: 0.0           # axis at the centre of the bottom
+  sph:
+    particles: 9300
+    kernel: gaussian
+    walls: ghost
+    density: mls
+    mls_interval: 20
+    integrator: rk4
+    courant: 2.0
+    sound_speed: 15
+    viscosity: cleary
+    kinematic_viscosity: 0.0001332
+    tensile_correction: true
+    xsph: false
+    moment_method: kinematic
+forced:
+  amplitude_deg: 4
+  period_ratios: [0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.3, 1.4, 1.5]   # T/T1
+  periods: 12
+  ramp_periods: 1

@@ -1,0 +1,54 @@
+// The shipped SPH scenes read cleanly and give the study's resolutions;
+// bad values are errors that name the key.
+
+#include "solver/SphScene.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+
+using namespace slosh::sph;
+
+namespace {
+
+SphTankSettings read_scene_tank(const std::string& file) {
+  slosh::SceneSection scene = slosh::SceneSection::load_file(std::string(SLOSH_SOURCE_DIR) + "/data/scenes/" + file);
+  slosh::SceneSection tank = scene.section("tank");
+  REQUIRE(tank.choice("model", {"sph"}) == "sph");
+  slosh::ShipSite site;
+  site.on_ship = false;
+  return slosh::read_sph_tank_settings(tank, site);
+}
+
+}  // namespace
+
+TEST_CASE("Shipped SPH scenes give the reference study's particle counts", "[sph][scene]") {
+  struct Case {
+    const char* file;
+    double particles;
+  };
+  for (const Case c : {Case{"tankA_antiroll_sph.yaml", 2541}, Case{"tankB_lng_case1_sph.yaml", 9300},
+                       Case{"tankB_lng_case2_sph.yaml", 9300}, Case{"tankB_lng_case3_sph.yaml", 9300},
+                       Case{"tankB_lng_case4_sph.yaml", 9300}, Case{"bench_tankB_dp5mm.yaml", 3114}}) {
+    const SphTankSettings s = read_scene_tank(c.file);
+    const SphSystem sys(s.sph);
+    INFO(c.file << ": " << sys.fluid().size() << " fluid particles");
+    CHECK(std::abs(sys.fluid().size() / c.particles - 1.0) < 0.02);
+  }
+}
+
+TEST_CASE("SPH scene errors name the key and what was expected", "[sph][scene]") {
+  auto read = [](const std::string& sph) {
+    slosh::SceneSection scene = slosh::SceneSection::load_string(
+        "tank: {breadth: 0.4, length: 1, height: 0.3, depth: 0.1, sph: {" + sph + "}}\n", "bad.yaml");
+    slosh::SceneSection tank = scene.section("tank");
+    slosh::ShipSite site;
+    return slosh::read_sph_tank_settings(tank, site);
+  };
+  CHECK_THROWS_WITH(read("kernel: quartic"), Catch::Contains("tank.sph.kernel"));
+  CHECK_THROWS_WITH(read("viscosity: cleary, alpha: 0.02"), Catch::Contains("tank.sph.alpha"));
+  CHECK_THROWS_WITH(read("particles: 100, spacing: 0.01"), Catch::Contains("tank.sph.spacing"));
+  CHECK_THROWS_WITH(read("h_over_dx: 3"), Catch::Contains("tank.sph.h_over_dx"));
+  CHECK_NOTHROW(read("kernel: cubic, walls: dynamic, boundary_layers: 2, integrator: rk4"));
+}
