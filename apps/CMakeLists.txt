@@ -1,5 +1,16 @@
 # Thin command-line front ends; no physics lives here.
-add_executable(slosh
-  main.cpp
+add_library(slosh_app STATIC
+  Args.cpp
+  BenchCommand.cpp
+  CompareCommand.cpp
+  ForcedCommand.cpp
+  ResultFiles.cpp
+  RunCommand.cpp
+  SweepCommand.cpp
+  TankRegistry.cpp
 )
-target_link_libraries(slosh PRIVATE shipdynamics multimodal solver)
+target_link_libraries(slosh_app PUBLIC shipdynamics multimodal solver ${HDF5_C_LIBRARIES})
+target_include_directories(slosh_app PUBLIC ${HDF5_C_INCLUDE_DIRS})
+
+add_executable(slosh main.cpp)
+target_link_libraries(slosh PRIVATE slosh_app)
