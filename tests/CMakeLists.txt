@@ -29,6 +29,7 @@ set(sph_tests
   sph/test_sph_hydrostatic.cpp
   sph/test_sph_sloshing.cpp
   sph/test_sph_robustness.cpp
+  sph/test_sph_scenes.cpp
 )
 
 add_executable(slosh_tests test_main.cpp ${ship_tests} ${multimodal_tests} ${sph_tests})
