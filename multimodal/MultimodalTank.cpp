@@ -75,22 +75,27 @@ void MultimodalTank::check(const RollMotion& m, const double* q, const double* q
 std::vector<Channel> MultimodalTank::channels() const {
   std::vector<Channel> ch;
   for (int n = 1; n <= coef_.modes; ++n) ch.push_back({"beta_" + std::to_string(n), "m"});
+  // The modal velocities too: with the amplitudes they are the whole tank
+  // state, so that energies can be computed from a history.
+  for (int n = 1; n <= coef_.modes; ++n) ch.push_back({"beta_dot_" + std::to_string(n), "m/s"});
   // Elevation above the calm level, in tank axes, at the walls y = +B/2 (port) and -B/2.
   ch.push_back({"zeta_port_wall", "m"});
   ch.push_back({"zeta_starboard_wall", "m"});
   return ch;
 }
 
-void MultimodalTank::sample(const RollMotion&, const double* q, const double*, const double*,
+void MultimodalTank::sample(const RollMotion&, const double* q, const double* q_dot, const double*,
                             double* values) const {
   double port = 0.0, starboard = 0.0;
-  for (int n = 0; n < coef_.modes; ++n) {
+  const int N = coef_.modes;
+  for (int n = 0; n < N; ++n) {
     values[n] = q[n];
+    values[N + n] = q_dot[n];
     port += ((n + 1) % 2 ? -1.0 : 1.0) * q[n];  // f_n(B/2) = cos(n pi) = (-1)^n
     starboard += q[n];                          // f_n(-B/2) = 1
   }
-  values[coef_.modes] = port;
-  values[coef_.modes + 1] = starboard;
+  values[2 * N] = port;
+  values[2 * N + 1] = starboard;
 }
 
 }  // namespace slosh::multimodal

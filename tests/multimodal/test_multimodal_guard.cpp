@@ -56,7 +56,7 @@ TEST_CASE("Case1SceneBuildsTheFiniteDepthTankWithItsLiquidAtG", "[multimodal]") 
   CHECK_THAT(mm.parameters().axis_offset, WithinAbs(0.028, 1e-15));  // O at h/2 above G
   CHECK(mm.damping_ratios()[0] > 0.0);
   CHECK(t->warnings().empty());
-  CHECK(t->channels().size() == 13);
+  CHECK(t->channels().size() == 24);  // beta_n, beta_dot_n, both walls
 }
 
 TEST_CASE("Case2SceneIsRefusedNamingTheDepthLimitAndTheSphModel", "[multimodal]") {

@@ -48,13 +48,14 @@ TEST_CASE("StaticTiltGivesBetaEqualMinusTwoThetaYOverB", "[multimodal]") {
     // zeta(+B/2) = (2 theta / B) sum_{odd} Y_n -> -theta B / 2.
     std::vector<double> ch(tank.channels().size());
     tank.sample({}, q.data(), q.data(), q.data(), ch.data());
-    CHECK(tank.channels()[p.modes].name == "zeta_port_wall");
-    CHECK_THAT(ch[p.modes], WithinRel(2.0 * theta / B * sumY, 1e-8));
-    CHECK_THAT(ch[p.modes + 1], WithinRel(-2.0 * theta / B * sumY, 1e-8));
+    const int port = 2 * p.modes;  // after beta_n and beta_dot_n
+    CHECK(tank.channels()[port].name == "zeta_port_wall");
+    CHECK_THAT(ch[port], WithinRel(2.0 * theta / B * sumY, 1e-8));
+    CHECK_THAT(ch[port + 1], WithinRel(-2.0 * theta / B * sumY, 1e-8));
     // ... which converges slowly at the walls: the relative tail is (8/pi^2) sum_{odd n > N} 1/n^2.
     double tail = 0.0;
     for (int n = p.modes + 1; n < 1000001; ++n) tail += n % 2 ? 8.0 / (M_PI * M_PI * n * n) : 0.0;
-    CHECK_THAT(ch[p.modes], WithinRel(-theta * B / 2 * (1.0 - tail), 1e-6));
+    CHECK_THAT(ch[port], WithinRel(-theta * B / 2 * (1.0 - tail), 1e-6));
   }
 }
 
