@@ -11,6 +11,7 @@ add_executable(slosh_tests
   multimodal/test_multimodal_forced.cpp
   multimodal/test_multimodal_guard.cpp
   multimodal/test_multimodal_alloc.cpp
+  multimodal/test_multimodal_coupled.cpp
   ship/test_bad_input.cpp
   ship/test_forced_roll.cpp
   ship/test_hydro_gz.cpp
