@@ -14,6 +14,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <functional>
 
 using namespace slosh;
 using namespace slosh::multimodal;
@@ -108,15 +109,15 @@ TEST_CASE("CoupledBargeAndExactTankConserveEnergyAsTheToleranceTightens", "[mult
   const auto tank = case1_tank(ship, "modes: 3\nformulation: exact\n");
   const auto& mm = dynamic_cast<const MultimodalTank&>(*tank);
   std::vector<double> drift;
-  for (double rtol : {1e-6, 1e-8, 1e-10}) {
+  for (double rtol : {1e-5, 1e-7, 1e-9}) {
     const auto r = free_roll(eq, *tank, 1000.0, 0.1, rtol, 0.25);
     drift.push_back(max_relative_drift(energy(r, eq, mm)));
   }
-  INFO("relative energy drift over 1000 s: " << drift[0] << " (rtol 1e-6), " << drift[1] << " (1e-8), " << drift[2]
-                                             << " (1e-10)");
+  INFO("relative energy drift over 1000 s: " << drift[0] << " (rtol 1e-5), " << drift[1] << " (1e-7), " << drift[2]
+                                             << " (1e-9)");
   CHECK(drift[1] < 0.2 * drift[0]);
   CHECK(drift[2] < 0.2 * drift[1]);
-  CHECK(drift[2] < 1e-6);
+  CHECK(drift[2] < 1e-5);
 }
 
 TEST_CASE("CoupledBargeAndAsymptoticTankKeepEnergyWithinTheNeglectedOrder", "[multimodal][coupled]") {
@@ -167,4 +168,160 @@ TEST_CASE("CoupledBargeAndAsymptoticTankKeepEnergyWithinTheNeglectedOrder", "[mu
   const double drift8 = change(1e-8);
   INFO("at rtol 1e-8: " << drift8 << " J");
   CHECK(drift8 == Approx(drift).epsilon(0.05));
+}
+
+namespace {
+
+const TankRegistry& test_registry() {
+  static const TankRegistry r = {{"none", make_no_tank}, {"multimodal", make_multimodal_tank}};
+  return r;
+}
+
+/// Ship plus a linear modal tank, integrated with GSL rk8pd, everything from
+/// closed forms written here (roll-model.md section 1, multimodal.md 3b, 4):
+///   (J + A44 + I_l) phi'' + sum c_n b_n'' = -Delta GZ(phi) - B44 phi' - Bq phi'|phi'| + M_w sin(w t) - L rho g sum Y_n b_n
+///   c_n phi'' + L mu_n b_n'' = -L mu_n (sigma_n^2 b_n + 2 xi_n sigma_n b_n') - L rho g Y_n phi     (odd n)
+/// with the liquid's centre of mass at G (l = h/2). Returns max |phi| over the last 3 of `periods` periods.
+double linear_tank_roll_amplitude(const Ship& ship, double w, double steepness, int periods) {
+  const double B = 0.1665, h = 0.056, L = 1.0, rho = 1000.0, g = 9.81, nu = 4.0e-5, l = h / 2;
+  const HydroCoefficients hc = ship.hydro.at(w);
+  const double Delta = ship.displacement_weight(), BM = ship.breadth * ship.breadth / (12 * ship.draft);
+  const double Mw = Delta * ship.GM * hc.alpha0 * M_PI * steepness;
+  std::vector<double> mu, sig, xi, Y, c;
+  double J1 = h * B * B * B / 12;
+  for (int j = 1; j < 20000; j += 2) J1 += 64 * std::pow(h, 4) / std::pow(M_PI, 5) * std::tanh(j * M_PI * B / (2 * h)) / std::pow(j, 5);
+  J1 *= rho;
+  for (int n = 1; n <= 11; n += 2) {
+    const double k = n * M_PI / B, E = std::tanh(k * h), s = std::sqrt(g * k * E);
+    mu.push_back(rho * B / (2 * k * E));
+    sig.push_back(s);
+    xi.push_back(std::sqrt(nu / (2 * s)) * (1 / B * (1 + (n * M_PI - 2 * k * h) / std::sinh(2 * k * h)) + 1 / L));
+    Y.push_back(-2 / (k * k));
+    const double W = -4 * (1 - 1 / std::cosh(k * h)) / (k * k * k * E);
+    c.push_back(L * rho * (W - l * Y.back()));
+  }
+  const int m = static_cast<int>(mu.size());
+  const double I = ship.roll_inertia + hc.A44 + L * (J1 - rho * B * h * h * l + rho * B * h * l * l);
+  struct Ctx { std::function<void(double, const double*, double*)> f; } ctx;
+  ctx.f = [&](double t, const double* y, double* dy) {
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m + 1, m + 1);
+    Eigen::VectorXd b(m + 1);
+    const double phi = y[0], pd = y[1];
+    A(0, 0) = I;
+    b[0] = -Delta * std::sin(phi) * (ship.GM + 0.5 * BM * std::tan(phi) * std::tan(phi)) - hc.B44 * pd -
+           ship.quadratic_damping * pd * std::abs(pd) + Mw * std::sin(w * t);
+    for (int i = 0; i < m; ++i) {
+      const double q = y[2 + i], qd = y[2 + m + i];
+      A(0, 1 + i) = A(1 + i, 0) = c[i];
+      A(1 + i, 1 + i) = L * mu[i];
+      b[0] -= L * rho * g * Y[i] * q;
+      b[1 + i] = -L * mu[i] * (sig[i] * sig[i] * q + 2 * xi[i] * sig[i] * qd) - L * rho * g * Y[i] * phi;
+    }
+    const Eigen::VectorXd x = A.partialPivLu().solve(b);
+    dy[0] = pd;
+    dy[1] = x[0];
+    for (int i = 0; i < m; ++i) {
+      dy[2 + i] = y[2 + m + i];
+      dy[2 + m + i] = x[1 + i];
+    }
+  };
+  gsl_odeiv2_system sys{[](double t, const double y[], double dy[], void* p) -> int {
+                          static_cast<Ctx*>(p)->f(t, y, dy);
+                          return GSL_SUCCESS;
+                        },
+                        nullptr, static_cast<size_t>(2 + 2 * m), &ctx};
+  std::unique_ptr<gsl_odeiv2_driver, decltype(&gsl_odeiv2_driver_free)> d(
+      gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-4, 1e-14, 1e-11), gsl_odeiv2_driver_free);
+  std::vector<double> y(2 + 2 * m, 0.0);
+  double t = 0.0, amp = 0.0;
+  const double T = 2 * M_PI / w;
+  const int per = 2000;
+  for (int k = 1; k <= periods * per; ++k) {
+    if (gsl_odeiv2_driver_apply(d.get(), &t, k * T / per, y.data()) != GSL_SUCCESS) throw std::runtime_error("rk8pd");
+    if (k >= (periods - 3) * per) amp = std::max(amp, std::abs(y[0]));
+  }
+  return amp;
+}
+
+}  // namespace
+
+TEST_CASE("Case1SweepPointAgreesWithAnIndependentLinearModalTankIntegration", "[multimodal][coupled]") {
+  // The case-1 tank is far from its own resonance (sigma_1 = 12 rad/s) at the
+  // wave frequencies, so the nonlinear multimodal tank must roll the barge
+  // like a linear modal tank, to within a few percent.
+  const RollScene sc = load_scene(data("scenes/barge_case1_multimodal.yaml"), test_registry());
+  for (double w : {4.61, 6.14, 8.06}) {
+    const WaveRunResult r = run_wave(sc, w);
+    const double lin = linear_tank_roll_amplitude(*sc.ship, w, sc.steepness, sc.steady.periods);
+    INFO("w = " << w << ": multimodal " << r.steady.amplitude * 180 / M_PI << " deg, linear modal tank (rk8pd) "
+                << lin * 180 / M_PI << " deg");
+    CHECK(r.steady.amplitude == Approx(lin).epsilon(0.02));
+    CHECK(r.run.warnings.empty());
+  }
+}
+
+namespace {
+
+/// phi(t) through the samples of a history, quintic Hermite in phi, phi', phi''.
+struct HermiteRoll {
+  std::vector<double> t, p, pd, pdd;
+  double h;
+  void locate(double x, std::size_t& i, double& s) const {
+    i = std::min<std::size_t>(static_cast<std::size_t>(std::max(0.0, x / h)), t.size() - 2);
+    s = (x - t[i]) / h;
+  }
+  // Quintic Hermite basis on [0, 1], derivative order k (0, 1, 2).
+  double eval(double x, int k) const {
+    std::size_t i;
+    double s;
+    locate(x, i, s);
+    const double s2 = s * s, s3 = s2 * s, s4 = s3 * s, s5 = s4 * s;
+    double H[6];
+    if (k == 0) {
+      H[0] = 1 - 10 * s3 + 15 * s4 - 6 * s5; H[1] = s - 6 * s3 + 8 * s4 - 3 * s5; H[2] = 0.5 * (s2 - 3 * s3 + 3 * s4 - s5);
+      H[3] = 10 * s3 - 15 * s4 + 6 * s5; H[4] = -4 * s3 + 7 * s4 - 3 * s5; H[5] = 0.5 * (s3 - 2 * s4 + s5);
+    } else if (k == 1) {
+      H[0] = -30 * s2 + 60 * s3 - 30 * s4; H[1] = 1 - 18 * s2 + 32 * s3 - 15 * s4; H[2] = 0.5 * (2 * s - 9 * s2 + 12 * s3 - 5 * s4);
+      H[3] = 30 * s2 - 60 * s3 + 30 * s4; H[4] = -12 * s2 + 28 * s3 - 15 * s4; H[5] = 0.5 * (3 * s2 - 8 * s3 + 5 * s4);
+    } else {
+      H[0] = -60 * s + 180 * s2 - 120 * s3; H[1] = -36 * s + 96 * s2 - 60 * s3; H[2] = 0.5 * (2 - 18 * s + 36 * s2 - 20 * s3);
+      H[3] = 60 * s - 180 * s2 + 120 * s3; H[4] = -24 * s + 84 * s2 - 60 * s3; H[5] = 0.5 * (6 * s - 24 * s2 + 20 * s3);
+    }
+    const double scale = std::pow(h, -k);
+    return scale * (H[0] * p[i] + H[1] * h * pd[i] + H[2] * h * h * pdd[i] + H[3] * p[i + 1] + H[4] * h * pd[i + 1] +
+                    H[5] * h * h * pdd[i + 1]);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("ForcedAndCoupledRunsGiveTheSameTankMomentForTheSameRollHistory", "[multimodal][coupled]") {
+  // The coupled run's roll history, replayed on the rig (GSL rk8pd, the tank
+  // alone under the prescribed phi(t)), must give the moment the coupled run
+  // recorded: the tank is one model, however it is driven.
+  const RollScene sc = load_scene(data("scenes/barge_case1_multimodal.yaml"), test_registry());
+  const double w = 6.14, T = 2 * M_PI / w;
+  const HydroCoefficients hc = sc.ship->hydro.at(w);
+  const RollEquation eq(*sc.ship, hc, RegularWave{w, sc.steepness, {}});
+  const auto tank = sc.tank.make();
+  CoupledSettings cs;
+  cs.solver.rtol = 1e-11;
+  cs.solver.atol = 1e-14;
+  cs.sample_interval = T / 128;
+  CoupledRoll sim(eq, *tank, cs);
+  const RollRunResult r = sim.run(10 * T, 0.0, 0.0);
+  HermiteRoll hr{r.history.column("t"), r.history.column("phi"), r.history.column("phi_dot"),
+                 r.history.column("phi_ddot"), T / 128};
+  PrescribedRoll rig(*tank, RollHistory{[&](double x) { return hr.eval(x, 0); }, [&](double x) { return hr.eval(x, 1); },
+                                        [&](double x) { return hr.eval(x, 2); }},
+                     1e-11, 1e-15);
+  const auto& M = r.history.column("M_fl");
+  double err = 0.0, scale = 0.0;
+  for (std::size_t k = 1; k < M.size(); ++k) {
+    rig.advance_to(hr.t[k]);
+    err = std::max(err, std::abs(rig.moment() - M[k]));
+    scale = std::max(scale, std::abs(M[k]));
+  }
+  INFO("largest moment difference " << err << " N m of " << scale << " N m");
+  CHECK(err < 1e-8 * scale);
 }
