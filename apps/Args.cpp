@@ -1,6 +1,8 @@
 #include "apps/Commands.hpp"
 
+#include <chrono>
 #include <cmath>
+#include <memory>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -27,12 +29,18 @@ Args::Args(int argc, char** argv) {
 }
 
 void Args::allow(const std::vector<std::string>& names) const {
+  allow_many(names, 1);
+  if (positional_.size() != 1) throw UsageError("expected exactly one SCENE file");
+}
+
+void Args::allow_many(const std::vector<std::string>& names, std::size_t min_positional) const {
   for (const auto& kv : opts_) {
     bool ok = false;
     for (const auto& n : names) ok = ok || n == kv.first;
     if (!ok) throw UsageError("unknown option --" + kv.first);
   }
-  if (positional_.size() != 1) throw UsageError("expected exactly one SCENE file");
+  if (positional_.size() < min_positional)
+    throw UsageError("expected at least " + std::to_string(min_positional) + " SCENE file(s)");
 }
 
 const std::string& Args::scene() const { return positional_.at(0); }
@@ -97,10 +105,24 @@ RollScene load(const std::string& path) {
   } catch (const SceneError&) {
     throw;
   } catch (const TankModelError& e) {
-    throw SceneError(path + ": key 'tank': " + e.what());
+    const std::string m = e.what();
+    throw SceneError(m.rfind(path, 0) == 0 ? m : path + ": key 'tank': " + m);
   } catch (const std::exception& e) {
     throw SceneError(path + ": " + e.what());
   }
+}
+
+std::function<void(double, double)> progress_printer(const std::string& what) {
+  using clock = std::chrono::steady_clock;
+  auto start = std::make_shared<clock::time_point>(clock::now());
+  auto last = std::make_shared<clock::time_point>(clock::now());
+  return [=](double t, double t_end) {
+    const auto now = clock::now();
+    if (std::chrono::duration<double>(now - *last).count() < 2.0) return;
+    *last = now;
+    std::fprintf(stderr, "%s: t = %.4g of %.4g s (%.0f %%), %.0f s elapsed\n", what.c_str(), t, t_end,
+                 100 * t / t_end, std::chrono::duration<double>(now - *start).count());
+  };
 }
 
 std::string scene_yaml(const RollScene& s) {

@@ -29,11 +29,12 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 
 SolverSettings read_solver(SceneSection s) {
-  SolverSettings o;
-  o.method = parse_ode_method(s.choice("method", {"cvode_adams", "cvode_bdf", "arkode_verner8"}, "cvode_adams"));
-  o.rtol = s.number("rtol", 1e-10, Range{1e-14, 1e-2, false, false}, "");
-  o.atol = s.number("atol", 1e-12, Range{1e-16, 1e-2, false, false}, "rad, rad/s, m, m/s");
-  o.max_step = s.number("max_step", 0.0, Range::non_negative(), "s");
+  SolverSettings o;  // defaults from SolverSettings
+  o.method = parse_ode_method(
+      s.choice("method", {"cvode_adams", "cvode_bdf", "arkode_verner8"}, ode_method_name(o.method)));
+  o.rtol = s.number("rtol", o.rtol, Range{1e-14, 1e-2, false, false}, "");
+  o.atol = s.number("atol", o.atol, Range{1e-16, 1e-2, false, false}, "rad, rad/s, m, m/s");
+  o.max_step = s.number("max_step", o.max_step, Range::non_negative(), "s");
   s.finish();
   return o;
 }
@@ -106,6 +107,8 @@ RollScene parse(SceneSection& root, const TankRegistry& tanks) {
   sc.solver = read_solver(root.optional_section("solver"));
   SceneSection cpl = root.optional_section("coupling");
   sc.coupling_interval = cpl.number("interval", 0.0, Range::non_negative(), "s");
+  sc.predictor = cpl.choice("predictor", {"constant", "linear"}, "linear") == "linear" ? LoadPredictor::Linear
+                                                                                       : LoadPredictor::Constant;
   cpl.finish();
 
   if (root.has("forced")) {
@@ -154,6 +157,7 @@ RollRunResult integrate(const RollScene& sc, const RollEquation& eq, double t_en
   std::unique_ptr<TankModel> tank = sc.tank.make();
   cs.solver = sc.solver;
   cs.coupling_interval = sc.coupling_interval;
+  cs.predictor = sc.predictor;
   cs.sample_interval = sample_dt;
   CoupledRoll sim(eq, *tank, cs);
   return sim.run(t_end, sc.phi0, sc.phi_dot0);
@@ -165,7 +169,7 @@ void require_ship(const RollScene& sc) {
 
 }  // namespace
 
-WaveRunResult run_wave(const RollScene& sc, double omega) {
+WaveRunResult run_wave(const RollScene& sc, double omega, const std::function<void(double, double)>& progress) {
   require_ship(sc);
   WaveRunResult r;
   r.omega = omega;
@@ -175,6 +179,7 @@ WaveRunResult run_wave(const RollScene& sc, double omega) {
   const double T = wave.period();
   const SteadyStateSettings& st = sc.steady;
   CoupledSettings cs;
+  cs.progress = progress;
   if (st.early_stop) {
     // Checked once per excitation period, from min_periods on.
     cs.check_every = sc.samples_per_period;

@@ -3,6 +3,13 @@ include(Catch)
 add_executable(slosh_tests
   test_main.cpp
   test_scene_section.cpp
+  ship/test_bad_input.cpp
+  ship/test_forced_roll.cpp
+  ship/test_hydro_gz.cpp
+  ship/test_reference_integration.cpp
+  ship/test_result_files.cpp
+  ship/test_roll_response.cpp
+  ship/test_sweep.cpp
   multimodal/test_multimodal_linear.cpp
   multimodal/test_multimodal_coefficients.cpp
   multimodal/test_multimodal_static.cpp
@@ -12,16 +19,11 @@ add_executable(slosh_tests
   multimodal/test_multimodal_guard.cpp
   multimodal/test_multimodal_alloc.cpp
   multimodal/test_multimodal_coupled.cpp
-  ship/test_bad_input.cpp
-  ship/test_forced_roll.cpp
-  ship/test_hydro_gz.cpp
-  ship/test_reference_integration.cpp
-  ship/test_roll_response.cpp
-  ship/test_sweep.cpp
 )
 target_link_libraries(slosh_tests PRIVATE shipdynamics multimodal solver Catch2::Catch2)
 target_include_directories(slosh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slosh_tests PRIVATE GSL::gsl)
+target_link_libraries(slosh_tests PRIVATE GSL::gsl ${HDF5_C_LIBRARIES})
+target_include_directories(slosh_tests PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(slosh_tests PRIVATE SLOSH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SLOSH_EXE="$<TARGET_FILE:slosh>")
 add_dependencies(slosh_tests slosh)
 catch_discover_tests(slosh_tests)
