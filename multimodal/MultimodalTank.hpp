@@ -62,6 +62,10 @@ class MultimodalTank final : public TankModel {
   void sample(const RollMotion& m, const double* q, const double* q_dot, const double* q_ddot,
               double* values) const override;
 
+  /// channels(): beta_1..beta_N (m), beta_dot_1..beta_dot_N (m/s), then the
+  /// free-surface elevation in tank axes at the port wall (y = +B/2) and the
+  /// starboard wall (y = -B/2), m.
+
   /// Lateral force of the liquid on the tank along the tank's y axis (N, whole
   /// tank), linearised (section 3), with the sway of O eta2'' = -l phi''.
   double lateral_force(const RollMotion& m, const double* q_ddot) const;

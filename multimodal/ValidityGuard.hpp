@@ -42,9 +42,10 @@ class ValidityGuard {
 
   /// What can be judged before a run: the depth ratio.
   ValidityVerdict judge_tank() const;
-  /// The state at an accepted time t (s); formulation: "asymptotic" or "exact"
-  /// (the depth ratio and the ordering are limits of the asymptotic system only,
-  /// the roof and the amplitude hold for both).
+  /// The state at an accepted time t (s). The roof and amplitude limits hold for
+  /// both formulations; the higher-mode ordering only for the asymptotic one
+  /// (asymptotic = true). The depth ratio (judge_tank) is applied to both: with a
+  /// few modes the exact formulation is no better founded in shallow water.
   ValidityVerdict judge_state(double t, const double* beta, const double* beta_dot, bool asymptotic) const;
 
   /// Suggestion appended to every message.

@@ -325,3 +325,14 @@ TEST_CASE("ForcedAndCoupledRunsGiveTheSameTankMomentForTheSameRollHistory", "[mu
   INFO("largest moment difference " << err << " N m of " << scale << " N m");
   CHECK(err < 1e-8 * scale);
 }
+
+TEST_CASE("OverSteepWavesOnCase1StopTheCoupledRunAtTheGuard", "[multimodal][coupled]") {
+  // Case 1 at its roll resonance in waves eight times steeper than the study's:
+  // the sloshing leaves the model's range and the run stops, naming the SPH model.
+  RollScene sc = load_scene(data("scenes/barge_case1_multimodal.yaml"), test_registry());
+  sc.steepness = 8 * 7.35e-3;
+  CHECK_THROWS_MATCHES(run_wave(sc, 6.14), TankModelError,
+                       Catch::Matchers::Predicate<TankModelError>([](const TankModelError& e) {
+                         return std::string(e.what()).find("SPH") != std::string::npos;
+                       }, "points to the SPH model"));
+}

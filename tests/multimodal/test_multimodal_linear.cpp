@@ -31,6 +31,12 @@ TEST_CASE("ModalCoefficientsMatchTheReferenceNumbers", "[multimodal]") {
   // J1_O is smaller than the frozen liquid's rho (h B^3/12 + B h^3/3).
   CHECK(c.J1_O < rho * (0.5 / 12.0 + 0.125 / 3.0));
   for (int n = 2; n <= 11; n += 2) CHECK(c.P[n - 1] == 0.0);
+  // Section 5: (sigma_2^2 - 4 sigma_1^2)/sigma_1^2 = -4 E1^2/(1 + E1^2): sigma_2 -> 2 sigma_1 as h -> 0.
+  for (double h : {0.05, 0.168, 0.3, 1.0}) {
+    const ModalCoefficients s({1.0, h, rho, g}, 2);
+    const double E1 = s.E[0], r = (s.sigma[1] * s.sigma[1] - 4 * s.sigma[0] * s.sigma[0]) / (s.sigma[0] * s.sigma[0]);
+    CHECK_THAT(r, WithinRel(-4 * E1 * E1 / (1 + E1 * E1), 1e-12));
+  }
 }
 
 TEST_CASE("StokesZhukovskyProjectionWnMatchesTheSeriesPotential", "[multimodal]") {
