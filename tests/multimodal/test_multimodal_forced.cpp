@@ -59,3 +59,65 @@ TEST_CASE("DampedNonlinearForcedRollSettlesOnTheLinearHarmonicResponse", "[multi
   // With theta = theta_a cos(w t) and M = Re(M1 e^{i w t}): -<M theta'> = -Im(M1) theta_a w / 2 > 0.
   CHECK(std::imag(M1) * theta < 0.0);
 }
+
+namespace {
+
+/// m1(w) of the harmonic balance of section 6 (undamped, beta_1 = A cos w t).
+double hb_m1(const ModalCoefficients& c, double w) {
+  const auto& d = c.d;
+  const double s2 = c.sigma[1], w2 = w * w;
+  const double p0 = (d[3] - d[4]) * w2 / (2 * s2 * s2), p2 = (d[3] + d[4]) * w2 / (2 * (s2 * s2 - 4 * w2));
+  return d[1] / 2 + d[0] * p0 + (2 * d[2] - d[0] / 2) * p2;
+}
+
+}  // namespace
+
+TEST_CASE("HarmonicBalanceCubicCoefficientIsTheBackboneOfTadjbakhshAndKeller", "[multimodal]") {
+  // At w = sigma_1 the forced cubic coefficient gives the free backbone:
+  // omega^2/sigma_1^2 = 1 - m1 A^2  <=>  TK coefficient = -m1(sigma_1)/k1^2.
+  const ModalCoefficients ref({1.0, 0.5, 1000.0, 9.81}, 3);
+  CHECK_THAT(hb_m1(ref, ref.sigma[0]), Catch::Matchers::WithinRel(1.92103, 1e-5));
+  for (double ratio : {0.3, 0.5, 1.0}) {
+    const ModalCoefficients c({1.0, ratio, 1000.0, 9.81}, 3);
+    const double E = c.E[0], E2 = E * E, tk = (9 / (E2 * E2) - 12 / E2 - 3 - 2 * E2) / 32;
+    CHECK_THAT(-hb_m1(c, c.sigma[0]) / (c.k[0] * c.k[0]), Catch::Matchers::WithinRel(tk, 1e-10));
+  }
+}
+
+TEST_CASE("NearResonantForcedAmplitudeFollowsTheHarmonicBalance", "[multimodal]") {
+  // B = 1, h = 0.5 (soft spring), rolled about the bottom centre (l = 0.5) with
+  // theta = theta_a cos(w t) at w = 0.95 sigma_1, xi = 0.005; theta_a gives a
+  // linear beta_1 of 0.03 m (k1 A = 0.094). The harmonic balance with the
+  // damping, ((sigma1^2 - w^2) - w^2 m1 A^2)^2 A^2 + (2 xi sigma1 w A)^2 = (P1 F_a)^2,
+  // predicts the steady first harmonic; its own error is O((k1 A)^4) relative to A.
+  const double xi = 0.005, l = 0.5;
+  auto p = reference_tank(l, 5);
+  p.damping_ratios.assign(5, xi);
+  const MultimodalTank tank(p);
+  const auto& c = tank.coefficients();
+  const double s1 = c.sigma[0], w = 0.95 * s1, g = 9.81;
+  const double forcing = g - (c.S[0] - l) * w * w;  // F_a / theta_a
+  const double theta = 0.03 * std::abs(s1 * s1 - w * w) / std::abs(c.P[0] * forcing);
+  const double rhs = std::pow(c.P[0] * forcing * theta, 2), m1 = hb_m1(c, w);
+  auto f = [&](double A) {
+    return std::pow((s1 * s1 - w * w) - w * w * m1 * A * A, 2) * A * A + std::pow(2 * xi * s1 * w * A, 2) - rhs;
+  };
+  double lo = 0.0, hi = 0.1;  // f is increasing on [0, 0.1] here
+  for (int it = 0; it < 200; ++it) (f(0.5 * (lo + hi)) < 0 ? lo : hi) = 0.5 * (lo + hi);
+  const double A_hb = 0.5 * (lo + hi);
+  const double A_lin = std::sqrt(rhs / (std::pow(s1 * s1 - w * w, 2) + std::pow(2 * xi * s1 * w, 2)));
+
+  const double Tw = 2 * M_PI / w, ts = 400.0;  // exp(-xi sigma1 ts) = 2e-5
+  PrescribedRoll rig(tank, RollHistory::harmonic_cos(theta, w), 1e-10, 1e-15);
+  rig.advance_to(std::ceil(ts / Tw) * Tw);
+  const double t0 = rig.t();
+  std::vector<double> b1;
+  for (int k = 0; k < 8 * 64; ++k) {
+    rig.advance_to(t0 + k * Tw / 64);
+    b1.push_back(rig.q()[0]);
+  }
+  const double A = std::abs(first_harmonic(b1, t0, Tw / 64, w));
+  INFO("first harmonic " << A << " m, harmonic balance " << A_hb << " m, linear " << A_lin << " m");
+  CHECK(std::abs(A - A_hb) < 2e-3 * A_hb);
+  CHECK(std::abs(A - A_hb) < 0.1 * std::abs(A_hb - A_lin));  // the balance explains the nonlinear shift
+}
