@@ -22,6 +22,7 @@ set(multimodal_tests
   multimodal/test_multimodal_forced.cpp
   multimodal/test_multimodal_guard.cpp
   multimodal/test_multimodal_alloc.cpp
+  multimodal/test_multimodal_coupled.cpp
 )
 
 set(sph_tests
