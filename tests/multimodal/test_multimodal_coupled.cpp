@@ -331,8 +331,9 @@ TEST_CASE("OverSteepWavesOnCase1StopTheCoupledRunAtTheGuard", "[multimodal][coup
   // the sloshing leaves the model's range and the run stops, naming the SPH model.
   RollScene sc = load_scene(data("scenes/barge_case1_multimodal.yaml"), test_registry());
   sc.steepness = 8 * 7.35e-3;
-  CHECK_THROWS_MATCHES(run_wave(sc, 6.14), TankModelError,
-                       Catch::Matchers::Predicate<TankModelError>([](const TankModelError& e) {
-                         return std::string(e.what()).find("SPH") != std::string::npos;
-                       }, "points to the SPH model"));
+  // The run keeps its history up to the guard and says why (the command then exits 1).
+  const WaveRunResult r = run_wave(sc, 6.14);
+  CHECK_THAT(r.run.failure, Catch::Contains("SPH"));
+  CHECK(r.run.t_end < sc.steady.periods * 2 * M_PI / 6.14);
+  CHECK(std::isnan(r.steady.amplitude));
 }
