@@ -10,6 +10,7 @@ set(ship_tests
   ship/test_reference_integration.cpp
   ship/test_result_files.cpp
   ship/test_roll_response.cpp
+  ship/test_shipped_scenes.cpp
   ship/test_sweep.cpp
 )
 
@@ -34,7 +35,7 @@ set(sph_tests
 )
 
 add_executable(slosh_tests test_main.cpp ${ship_tests} ${multimodal_tests} ${sph_tests})
-target_link_libraries(slosh_tests PRIVATE shipdynamics multimodal solver Catch2::Catch2)
+target_link_libraries(slosh_tests PRIVATE slosh_app shipdynamics multimodal solver Catch2::Catch2)
 target_include_directories(slosh_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slosh_tests PRIVATE GSL::gsl ${HDF5_C_LIBRARIES})
 target_include_directories(slosh_tests PRIVATE ${HDF5_C_INCLUDE_DIRS})
