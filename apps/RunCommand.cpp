@@ -31,12 +31,12 @@ int cmd_run(const Args& a) {
         throw UsageError("the scene has waves but no waves.omega: give --omega W");
       omega = w_arg ? *w_arg : *sc.run_omega;
       WaveRunResult r = run_wave(sc, omega, progress_printer("slosh run"));
-      run = std::move(r.run);
-      coeff = r.coeff;
-      kind = "regular_wave";
       if (r.run.failure.empty())
         std::printf("omega %.6g rad/s: steady roll amplitude %.6g deg (last %d periods), periodic %d\n", omega,
                     r.steady.amplitude * 180.0 / M_PI, sc.steady.analysis_periods, r.steady.periodic ? 1 : 0);
+      run = std::move(r.run);
+      coeff = r.coeff;
+      kind = "regular_wave";
     } else {
       if (w_arg) throw UsageError("--omega needs a scene with waves (waves.steepness > 0)");
       DecayRunResult r = run_decay(sc);
