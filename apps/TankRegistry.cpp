@@ -1,5 +1,6 @@
 #include "apps/Commands.hpp"
 #include "multimodal/MultimodalScene.hpp"
+#include "solver/SphScene.hpp"
 
 namespace slosh::app {
 
@@ -7,6 +8,7 @@ const TankRegistry& tank_registry() {
   static const TankRegistry r = {
       {"none", make_no_tank},
       {"multimodal", make_multimodal_tank},
+      {"sph", make_sph_tank},
   };
   return r;
 }
