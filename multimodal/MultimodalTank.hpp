@@ -52,6 +52,9 @@ class MultimodalTank final : public TankModel {
   /// Throws TankModelError when the tank itself is outside the model's range
   /// (unless force_invalid, which records a warning instead).
   explicit MultimodalTank(const MultimodalTankParameters& p);
+  // The inertia and the guard refer to coef_: the tank stays where it was built.
+  MultimodalTank(const MultimodalTank&) = delete;
+  MultimodalTank& operator=(const MultimodalTank&) = delete;
 
   std::string kind() const override { return "multimodal"; }
   double natural_frequency() const override { return coef_.sigma[0]; }
