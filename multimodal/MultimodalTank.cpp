@@ -60,16 +60,14 @@ double MultimodalTank::lateral_force(const RollMotion& m, const double* q_ddot) 
   return p_.length * (-rho * B * h * ((h / 2.0 - l) * m.phi_ddot + g * m.phi) - rho * s);
 }
 
-void MultimodalTank::check(const RollMotion& m, const double* q, const double* qd) const {
+void MultimodalTank::check(const RollMotion& m, const double* q, const double* qd) {
   const auto v = guard_.judge_state(m.t, q, qd, p_.formulation == Formulation::asymptotic);
   if (!v) return;
   if (!p_.force_invalid || v.limit == ValidityLimit::not_finite) throw TankModelError(v.message);
   auto& warned = warned_[static_cast<int>(v.limit)];
   if (warned) return;
   warned = true;
-  // check() is const in the interface, but a forced run must record its
-  // warning; the tank object itself is never const (it is owned by a unique_ptr).
-  const_cast<MultimodalTank*>(this)->add_warning("forced past the validity guard: " + v.message);
+  add_warning("forced past the validity guard: " + v.message);
 }
 
 std::vector<Channel> MultimodalTank::channels() const {

@@ -60,7 +60,7 @@ class MultimodalTank final : public TankModel {
   double natural_frequency() const override { return coef_.sigma[0]; }
   int dof() const override { return coef_.modes; }
   void load(const RollMotion& m, const double* q, const double* q_dot, TankLoad& out) const override;
-  void check(const RollMotion& m, const double* q, const double* q_dot) const override;
+  void check(const RollMotion& m, const double* q, const double* q_dot) override;
   std::vector<Channel> channels() const override;
   void sample(const RollMotion& m, const double* q, const double* q_dot, const double* q_ddot,
               double* values) const override;
@@ -87,7 +87,7 @@ class MultimodalTank final : public TankModel {
   std::vector<double> xi_;
   Eigen::VectorXd c_;
   double I_l_ = 0.0;
-  mutable std::array<bool, 6> warned_{};  // one warning per limit when forced
+  std::array<bool, 6> warned_{};  // one warning per limit when forced
 };
 
 }  // namespace slosh::multimodal

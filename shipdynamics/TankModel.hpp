@@ -129,8 +129,9 @@ class TankModel {
   void advance(const RollMotion& a, const RollMotion& b);
 
   /// Checks the state at an accepted time (never inside a right-hand side);
-  /// throws TankModelError naming the limit that was crossed.
-  virtual void check(const RollMotion& /*m*/, const double* /*q*/, const double* /*q_dot*/) const {}
+  /// throws TankModelError naming the limit that was crossed, or, where the
+  /// scene forces the run past a limit, records a warning (hence not const).
+  virtual void check(const RollMotion& /*m*/, const double* /*q*/, const double* /*q_dot*/) {}
 
   /// Extra history channels of this tank (modal amplitudes, elevations...).
   virtual std::vector<Channel> channels() const { return {}; }

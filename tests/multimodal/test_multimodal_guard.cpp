@@ -34,7 +34,7 @@ std::unique_ptr<TankModel> tank_from(const std::string& yaml, const ShipSite& si
 const std::string case1 = "model: multimodal\nbreadth: 0.1665\nlength: 1.0\ndepth: 0.056\nheight: 0.098\n";
 
 /// Rolls the tank on a rig with theta_a sin(w t), calling check() every 1/32 period.
-void roll_and_check(const TankModel& tank, double theta, double w, int periods) {
+void roll_and_check(TankModel& tank, double theta, double w, int periods) {
   RollHistory r{[=](double t) { return theta * std::sin(w * t); }, [=](double t) { return theta * w * std::cos(w * t); },
                 [=](double t) { return -theta * w * w * std::sin(w * t); }};
   PrescribedRoll rig(tank, r, 1e-9, 1e-14);

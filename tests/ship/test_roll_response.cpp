@@ -236,7 +236,7 @@ class FailingTank final : public TankModel {
     out.inertia = 0.0;
     out.moment = 0.0;
   }
-  void check(const RollMotion& m, const double*, const double*) const override {
+  void check(const RollMotion& m, const double*, const double*) override {
     if (m.t > t_fail_) throw TankModelError("test tank: out of range at t = " + std::to_string(m.t));
   }
  private:
