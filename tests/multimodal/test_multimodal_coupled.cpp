@@ -4,6 +4,7 @@
 // linear modal tank, and the same tank moment in coupled and forced runs.
 
 #include "PrescribedRoll.hpp"
+#include "ship/TestShips.hpp"
 #include "multimodal/MultimodalScene.hpp"
 #include "multimodal/MultimodalTank.hpp"
 #include "shipdynamics/CoupledRoll.hpp"
@@ -90,12 +91,7 @@ double max_relative_drift(const std::vector<double>& E) {
 
 RollRunResult free_roll(const RollEquation& eq, TankModel& tank, double t_end, double phi0, double rtol,
                         double dt = 0.05) {
-  CoupledSettings cs;
-  cs.solver.rtol = rtol;
-  cs.solver.atol = rtol * 1e-3;
-  cs.sample_interval = dt;
-  CoupledRoll sim(eq, tank, cs);
-  return sim.run(t_end, phi0, 0.0);
+  return test::simulate(eq, tank, t_end, phi0, rtol, dt);
 }
 
 }  // namespace

@@ -1,14 +1,30 @@
 #pragma once
 // Small ships and tanks written inline for the tests.
 
+#include "shipdynamics/CoupledRoll.hpp"
 #include "shipdynamics/Ship.hpp"
 #include "shipdynamics/TankModel.hpp"
+
+#include "shipdynamics/RollEquation.hpp"
 
 #include <string>
 
 namespace slosh::test {
 
 inline std::string data(const std::string& rel) { return std::string(SLOSH_SOURCE_DIR) + "/data/" + rel; }
+
+/// One coupled run from rest at phi0 (rad) with the given solver settings,
+/// sampled every dt seconds.
+inline RollRunResult simulate(const RollEquation& eq, TankModel& tank, double t_end, double phi0, double rtol = 1e-11,
+                              double dt = 0.01, OdeMethod method = OdeMethod::CvodeAdams, double atol = -1.0) {
+  CoupledSettings cs;
+  cs.solver.method = method;
+  cs.solver.rtol = rtol;
+  cs.solver.atol = atol > 0 ? atol : rtol * 1e-3;
+  cs.sample_interval = dt;
+  CoupledRoll sim(eq, tank, cs);
+  return sim.run(t_end, phi0, 0.0);
+}
 
 /// The reference barge from data/ships, with its damping replaced.
 inline Ship barge(double Bq = 0.473) {

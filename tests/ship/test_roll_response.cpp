@@ -12,15 +12,7 @@ using namespace slosh;
 
 namespace {
 
-RollRunResult simulate(const RollEquation& eq, TankModel& tank, double t_end, double phi0, double rtol = 1e-11,
-                       double dt = 0.01) {
-  CoupledSettings cs;
-  cs.solver.rtol = rtol;
-  cs.solver.atol = rtol * 1e-3;
-  cs.sample_interval = dt;
-  CoupledRoll sim(eq, tank, cs);
-  return sim.run(t_end, phi0, 0.0);
-}
+using test::simulate;
 
 /// Times and values of the maxima (phi > 0 extrema).
 std::vector<RollExtremum> maxima(const RollRunResult& r) {
@@ -87,13 +79,7 @@ TEST_CASE("IntegratorErrorFallsWithToleranceAndStaysNearIt", "[ship][roll][solve
   const double T = wave.period();
   auto phi = [&](OdeMethod m, double rtol) {
     NoTank none;
-    CoupledSettings cs;
-    cs.solver.method = m;
-    cs.solver.rtol = rtol;
-    cs.solver.atol = rtol * 1e-2;
-    cs.sample_interval = T / 16;
-    CoupledRoll sim(eq, none, cs);
-    return sim.run(30 * T, 0.0, 0.0).history.column("phi");
+    return simulate(eq, none, 30 * T, 0.0, rtol, T / 16, m, rtol * 1e-2).history.column("phi");
   };
   for (OdeMethod m : {OdeMethod::CvodeAdams, OdeMethod::CvodeBdf, OdeMethod::ArkodeVerner8}) {
     INFO("method " << ode_method_name(m));
@@ -127,12 +113,8 @@ TEST_CASE("DefaultToleranceReachesOneInAMillionInRollAmplitude", "[ship][roll][s
   const double T = wave.period();
   auto amplitude = [&](double rtol, double atol) {
     NoTank none;
-    CoupledSettings cs;
-    cs.solver.rtol = rtol;
-    cs.solver.atol = atol;
-    cs.sample_interval = T / 64;
-    CoupledRoll sim(eq, none, cs);
-    return steady_amplitude(sim.run(30 * T, 0.0, 0.0), T, 3, 0.005).amplitude;
+    return steady_amplitude(simulate(eq, none, 30 * T, 0.0, rtol, T / 64, OdeMethod::CvodeAdams, atol), T, 3, 0.005)
+        .amplitude;
   };
   const SolverSettings defaults;
   const double ref = amplitude(1e-13, 1e-15);
