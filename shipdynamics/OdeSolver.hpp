@@ -23,7 +23,7 @@ std::string ode_method_name(OdeMethod m);
 
 struct SolverSettings {
   OdeMethod method = OdeMethod::CvodeAdams;
-  double rtol = 1e-8;      ///< relative tolerance (reaches 1e-6 in the roll amplitude)
+  double rtol = 1e-9;      ///< relative tolerance (reaches 1e-6 in the roll amplitude)
   double atol = 1e-10;     ///< absolute tolerance (state units: rad, rad/s, m, m/s)
   double max_step = 0.0;   ///< s, 0 = no limit
   long max_steps = 1000000;

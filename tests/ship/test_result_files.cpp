@@ -41,7 +41,7 @@ TEST_CASE("RunWritesHistoriesWithUnitsAndTheResolvedScene", "[cli][output]") {
   const hid_t f = H5Fopen((d + "/run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   REQUIRE(f >= 0);
   const std::string scene = string_attribute(f, "scene");
-  CHECK_THAT(scene, Catch::Contains("steepness: 0.00735") && Catch::Contains("rtol: 1e-08") &&
+  CHECK_THAT(scene, Catch::Contains("steepness: 0.00735") && Catch::Contains("rtol: 1e-09") &&
                         Catch::Contains("model: none"));  // defaults are recorded too
   const std::pair<const char*, const char*> channels[] = {
       {"t", "s"}, {"phi", "rad"}, {"phi_dot", "rad/s"}, {"phi_ddot", "rad/s^2"}, {"M_add", "N m"},
