@@ -12,6 +12,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -94,6 +96,9 @@ int main(int argc, char** argv) {
       a = b;
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    rusage ru{};
+    getrusage(RUSAGE_SELF, &ru);  // processor time: the fairer figure on a shared machine
+    const double cpu = ru.ru_utime.tv_sec + 1e-6 * ru.ru_utime.tv_usec + ru.ru_stime.tv_sec + 1e-6 * ru.ru_stime.tv_usec;
     const double evals = static_cast<double>(s.evaluations() - ev0);
     std::printf("scene                      %s\n", path.c_str());
     std::printf("kernel/walls/density/integ %s / %s / %s / %s\n", s.force_model().kernel_name().c_str(),
@@ -107,6 +112,7 @@ int main(int argc, char** argv) {
     std::printf("steps                      %ld\n", s.steps());
     std::printf("force evaluations          %.0f\n", evals);
     std::printf("wall time                  %.3f s\n", wall);
+    std::printf("processor time (all thr.)  %.3f s (includes set-up)\n", cpu);
     std::printf("wall s per simulated s     %.3f\n", wall / duration);
     std::printf("particle force evals / s   %.4g\n", evals * n_fluid / wall);
     std::printf("particle-steps / s         %.4g (fluid + wall)\n", s.steps() * double(n_fluid + n_wall) / wall);

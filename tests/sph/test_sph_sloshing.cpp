@@ -34,6 +34,10 @@ struct ForcedRun {
 
 // Small forced roll about the bottom's centre at 0.8 sigma_1: sin^2 ramp over
 // 2 periods, 6 periods in all; the samples of the last 4 periods are kept.
+// The ramp leaves a weakly damped free oscillation at sigma_1 = 1.25 w: over
+// 4 forcing periods it makes exactly 5 cycles, so it is orthogonal to the
+// forced harmonic in the fit and drops out (a window of other length would
+// see the beating).
 const ForcedRun& forced_run() {
   static ForcedRun run = [] {
     ForcedRun r;
