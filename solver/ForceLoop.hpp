@@ -279,6 +279,21 @@ class ForceLoop final : public ForceModel {
     return f;
   }
 
+  Real fluid_fraction_at(const SourceParticles& src, const CellList& cells, Vec2 pt) const override {
+    const Real supp2 = kernel_.support() * kernel_.support();
+    int cy0, cy1, cz0, cz1;
+    cells.stencil(pt.y, pt.z, cy0, cy1, cz0, cz1);
+    Real c = 0;
+    for (int row = cz0; row <= cz1; ++row)
+      for (std::size_t b = cells.row_begin(cy0, row), e = cells.row_end(cy1, row); b < e; ++b) {
+        if (src.kind[b] != SourceKind::Fluid) continue;
+        const Real dy = src.y[b] - pt.y, dz = src.z[b] - pt.z;
+        const Real r2 = dy * dy + dz * dz;
+        if (r2 < supp2) c += kernel_.W(std::sqrt(r2)) * src.m[b] * src.inv_rho[b];
+      }
+    return c;
+  }
+
   bool pressure_at(const SourceParticles& src, const CellList& cells, Vec2 pt, Real& p_out) const override {
     const Real supp2 = kernel_.support() * kernel_.support();
     int cy0, cy1, cz0, cz1;

@@ -61,6 +61,10 @@ class ForceModel {
   virtual Vec2 wall_force(const SourceParticles& sorted, const CellList& cells, Real y0, Real y1, Real z0,
                           Real z1) const = 0;
 
+  /// Kernel sum of the fluid volume at a point, sum_b V_b W (1 inside the
+  /// liquid, about 0.5 on its surface, 0 outside): free-surface probes.
+  virtual Real fluid_fraction_at(const SourceParticles& sorted, const CellList& cells, Vec2 point) const = 0;
+
   /// Shepard interpolation of the pressure at a point from the sorted
   /// sources (sensors, probes, tests). Returns false where no particle is near.
   virtual bool pressure_at(const SourceParticles& sorted, const CellList& cells, Vec2 point,

@@ -56,6 +56,23 @@ sph::SphTankSettings read_sph_tank_settings(SceneSection& tank, const ShipSite& 
   s.resort_interval = p.integer("resort_interval", 50, Range::between(0, 1000000));
   s.density_band = p.number("density_band", 0.3, Range{0.0, 1.0, true, false}, "-");
   s.initial_wave = p.number("initial_wave", 0.0, Range::between(-0.5 * s.depth, 0.5 * s.depth), "m");
+  // Wall pressure sensors (positions along the wall: height above the bottom
+  // on the side walls, y on the bottom and roof) and free-surface probes.
+  const double ds = p.number("sensor_length", 0.0, Range::non_negative(), "m");
+  auto sensors = [&](const char* key, sph::PressureSensor::Wall w, double lo, double hi) {
+    if (!p.has(key)) return;
+    for (double at : p.numbers(key, Range::between(lo, hi), "m")) out.sensors.push_back({w, at, ds});
+  };
+  sensors("sensors_left", sph::PressureSensor::Wall::Left, 0.0, s.height);
+  sensors("sensors_right", sph::PressureSensor::Wall::Right, 0.0, s.height);
+  sensors("sensors_bottom", sph::PressureSensor::Wall::Bottom, -0.5 * s.breadth, 0.5 * s.breadth);
+  sensors("sensors_roof", sph::PressureSensor::Wall::Roof, -0.5 * s.breadth, 0.5 * s.breadth);
+  if (!out.sensors.empty()) {
+    if (!(ds > 0)) p.fail("sensor_length", "a sensor length > 0 m when sensors are given");
+    if (s.walls == "repulsive")
+      p.fail("walls", "ghost or dynamic walls for pressure sensors (the wall-force method needs wall particles)");
+  }
+  if (p.has("probes")) out.probes_y = p.numbers("probes", Range::between(-0.5 * s.breadth, 0.5 * s.breadth), "m");
   p.finish();
   tank.finish();
   return out;

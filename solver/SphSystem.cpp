@@ -201,6 +201,20 @@ LiquidMeasures SphSystem::measure() const {
   return m;
 }
 
+Real SphSystem::surface_height_at(Real y) const {
+  const Real step = 0.25 * dx_;
+  Real z_surface = geo_.z_bottom;
+  Real prev_z = geo_.z_bottom, prev_c = force_->fluid_fraction_at(sorted_, cells_, {y, geo_.z_bottom});
+  for (Real z = geo_.z_bottom + step; z <= geo_.z_roof + 1e-12; z += step) {
+    const Real c = force_->fluid_fraction_at(sorted_, cells_, {y, z});
+    if (prev_c >= 0.5 && c < 0.5) z_surface = prev_z + step * (prev_c - 0.5) / (prev_c - c);  // a downward crossing
+    prev_z = z;
+    prev_c = c;
+  }
+  if (prev_c >= 0.5) z_surface = geo_.z_roof;  // liquid against the roof
+  return z_surface;
+}
+
 void SphSystem::check_state() const {
   const Real rho0 = eos_.rho0();
   for (std::size_t i = 0; i < fluid_.size(); ++i) {

@@ -98,6 +98,10 @@ class SphSystem {
   Vec2 wall_force(Real y0, Real y1, Real z0, Real z1) const {
     return force_->wall_force(sorted_, cells_, y0, y1, z0, z1);
   }
+  /// Free-surface height (m, tank frame) on the vertical line at y: the highest
+  /// point where the fluid fraction is 1/2, scanned upwards in steps of dx/4;
+  /// the bottom's height if there is no liquid.
+  Real surface_height_at(Real y) const;
   /// Shepard-interpolated pressure at a point (fluid and wall particles of the last evaluation).
   bool pressure_at(Vec2 point, Real& p) const { return force_->pressure_at(sorted_, cells_, point, p); }
   /// Throws slosh::TankModelError for a non-finite value, a particle outside

@@ -1,6 +1,7 @@
 #include "solver/SphTank.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace slosh::sph {
@@ -87,10 +88,80 @@ void SphTank::load(const slosh::RollMotion&, const double*, const double*, slosh
   out.moment = m + inertia_ * phi_ddot_;
 }
 
+namespace {
+const char* wall_name(PressureSensor::Wall w) {
+  switch (w) {
+    case PressureSensor::Wall::Left: return "left";
+    case PressureSensor::Wall::Right: return "right";
+    case PressureSensor::Wall::Bottom: return "bottom";
+    case PressureSensor::Wall::Roof: return "roof";
+  }
+  return "?";
+}
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+}  // namespace
+
 std::vector<slosh::Channel> SphTank::channels() const {
-  return {{"sph_moment_force", "N m"},      {"sph_moment_kinematic", "N m"}, {"sph_liquid_centre_y", "m"},
-          {"sph_liquid_centre_z", "m"},     {"sph_kinetic_energy", "J"},     {"sph_max_speed", "m/s"},
-          {"sph_steps", "1"}};
+  std::vector<slosh::Channel> c = {{"sph_moment_force", "N m"},  {"sph_moment_kinematic", "N m"},
+                                   {"sph_liquid_centre_y", "m"}, {"sph_liquid_centre_z", "m"},
+                                   {"sph_kinetic_energy", "J"},  {"sph_max_speed", "m/s"},
+                                   {"sph_steps", "1"}};
+  for (const PressureSensor& p : set_.sensors) {
+    const std::string n = std::string("sph_p_") + wall_name(p.wall) + "_" + num(p.at);
+    c.push_back({n, "Pa"});
+    c.push_back({n + "_shepard", "Pa"});
+  }
+  for (Real y : set_.probes_y) c.push_back({"sph_elevation_y" + num(y), "m"});
+  return c;
+}
+
+double SphTank::sensor_pressure(std::size_t k) const {
+  const PressureSensor& p = set_.sensors.at(k);
+  const TankGeometry& g = sys_.geometry();
+  const Real reach = sys_.force_model().support(), h = 0.5 * p.length;
+  switch (p.wall) {
+    case PressureSensor::Wall::Left: {
+      const Real z = g.z_bottom + p.at;
+      return sys_.wall_force(g.y_left, g.y_left + reach, z - h, z + h).y / p.length;
+    }
+    case PressureSensor::Wall::Right: {
+      const Real z = g.z_bottom + p.at;
+      return -sys_.wall_force(g.y_right - reach, g.y_right, z - h, z + h).y / p.length;
+    }
+    case PressureSensor::Wall::Bottom:
+      return sys_.wall_force(p.at - h, p.at + h, g.z_bottom, g.z_bottom + reach).z / p.length;
+    case PressureSensor::Wall::Roof:
+      return -sys_.wall_force(p.at - h, p.at + h, g.z_roof - reach, g.z_roof).z / p.length;
+  }
+  return 0.0;
+}
+
+double SphTank::sensor_pressure_interpolated(std::size_t k) const {
+  const PressureSensor& p = set_.sensors.at(k);
+  const TankGeometry& g = sys_.geometry();
+  double sum = 0;
+  for (int j = 0; j < 5; ++j) {
+    const Real s = p.length * ((j + 0.5) / 5.0 - 0.5);
+    Vec2 pt;
+    switch (p.wall) {
+      case PressureSensor::Wall::Left: pt = {g.y_left, g.z_bottom + p.at + s}; break;
+      case PressureSensor::Wall::Right: pt = {g.y_right, g.z_bottom + p.at + s}; break;
+      case PressureSensor::Wall::Bottom: pt = {p.at + s, g.z_bottom}; break;
+      case PressureSensor::Wall::Roof: pt = {p.at + s, g.z_roof}; break;
+    }
+    Real v = 0;
+    if (sys_.pressure_at(pt, v)) sum += v;
+  }
+  return sum / 5.0;
+}
+
+double SphTank::probe_elevation(std::size_t k) const {
+  const TankGeometry& g = sys_.geometry();
+  return sys_.surface_height_at(set_.probes_y.at(k)) - (g.z_bottom + set_.sph.depth);
 }
 
 void SphTank::sample(const slosh::RollMotion&, const double*, const double*, const double*, double* v) const {
@@ -101,6 +172,12 @@ void SphTank::sample(const slosh::RollMotion&, const double*, const double*, con
   v[4] = set_.length * last_.kinetic_energy;
   v[5] = last_.max_speed;
   v[6] = static_cast<double>(sys_.steps());
+  std::size_t j = 7;
+  for (std::size_t k = 0; k < set_.sensors.size(); ++k) {
+    v[j++] = sensor_pressure(k);
+    v[j++] = sensor_pressure_interpolated(k);
+  }
+  for (std::size_t k = 0; k < set_.probes_y.size(); ++k) v[j++] = probe_elevation(k);
 }
 
 }  // namespace slosh::sph

@@ -19,8 +19,18 @@ enum class MomentMethod {
   Kinematic,  ///< -dH/dt + sum m [r x g]_x, dH/dt from a quadratic fit of H over the interval (route 2)
 };
 
+/// A wall pressure sensor of the study's method (sph.md): the force of the
+/// wall particles on the fluid strip in front of it, over its length.
+struct PressureSensor {
+  enum class Wall { Left, Right, Bottom, Roof } wall = Wall::Left;
+  Real at = 0.0;      ///< m: height above the bottom (side walls) or y (bottom, roof)
+  Real length = 0.0;  ///< m, d_s
+};
+
 struct SphTankSettings {
   SphSettings sph;
+  std::vector<PressureSensor> sensors;
+  std::vector<Real> probes_y;     ///< m, free-surface elevation probes at these y
   Real length = 1.0;              ///< m, tank length along x (2-D results are multiplied by it)
   Real coupling_interval = 0.01;  ///< s, longest interval between advance() calls
   MomentMethod moment_method = MomentMethod::Kinematic;
@@ -40,6 +50,12 @@ class SphTank final : public slosh::TankModel {
               double* values) const override;
 
   const SphSystem& system() const { return sys_; }
+  /// Sensor pressure (Pa) at the end of the last advance: the wall-force method,
+  /// and the Shepard interpolation at 5 points on the sensor, averaged.
+  double sensor_pressure(std::size_t k) const;
+  double sensor_pressure_interpolated(std::size_t k) const;
+  /// Free-surface elevation above the still-water level (m) at probe k.
+  double probe_elevation(std::size_t k) const;
   const SphTankSettings& settings() const { return set_; }
   /// Whole-tank moments (N m) at the end of the last advance, by each route.
   double moment_force() const { return moment_force_; }

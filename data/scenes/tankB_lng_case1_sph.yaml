@@ -6,8 +6,8 @@
 # steps, RK4 with C_f = 2, c_s = 15 m/s, Cleary viscosity at Re = U B / nu = 1e4
 # with U = 2 B / T1 (T1 = 1.9171 s from linear theory: nu = 8.45e-05 m^2/s),
 # tensile correction, no XSPH.
-# Not yet in this scene: the still-water-level wall sensor
-# (pressure sensors are not implemented yet; docs/sph.md).
+# Sensors (wall-force method; length 2.5 particle spacings = 7.5 mm): the still-water
+# level on the left wall.
 environment: {density: 1000, gravity: 9.81}
 tank:
   model: sph
@@ -30,6 +30,8 @@ tank:
     tensile_correction: true
     xsph: false
     moment_method: kinematic
+    sensor_length: 0.0075
+    sensors_left: [0.093]
 forced:
   amplitude_deg: 4
   period_ratios: [0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.3, 1.4, 1.5]   # T/T1

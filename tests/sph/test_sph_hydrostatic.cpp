@@ -14,10 +14,11 @@ namespace {
 
 // 0.4 m x 0.2 m of water in a 0.4 m high tank, 40 x 20 particles, axis at the bottom's centre.
 std::string resting_tank(const std::string& walls, const std::string& kernel = "wendland",
-                         const std::string& integ = "symplectic", const std::string& density = "delta") {
+                         const std::string& integ = "symplectic", const std::string& density = "delta",
+                         const std::string& sensors = "") {
   return "tank: {breadth: 0.4, length: 1.0, height: 0.4, depth: 0.2,\n"
          "  sph: {kernel: " + kernel + ", walls: " + walls + ", particles: 800, integrator: " + integ + ",\n"
-         "        sound_speed: 15, alpha: 0.05, density: " + density + "}}\n";
+         "        sound_speed: 15, alpha: 0.05, density: " + density + sensors + "}}\n";
 }
 
 void run_at_rest(SphTank& tank, double t_end) {
@@ -34,7 +35,8 @@ void run_at_rest(SphTank& tank, double t_end) {
 }  // namespace
 
 TEST_CASE("SPH tank at rest stays at rest and the bottom pressure is rho g h with ghost walls", "[sph]") {
-  SphTank tank(sphtest::settings_from_yaml(resting_tank("ghost", "gaussian", "rk4", "mls")));
+  SphTank tank(sphtest::settings_from_yaml(resting_tank(
+      "ghost", "gaussian", "rk4", "mls", ", sensors_left: [0.05], sensors_roof: [0.0], sensor_length: 0.03, probes: [0.0, 0.15]")));
   const SphSystem& s = tank.system();
   // Bottom pressure by the wall-pressure method of the study (force of the
   // ghosts on the fluid strip over a sensor of 3 spacings, divided by its
@@ -42,7 +44,7 @@ TEST_CASE("SPH tank at rest stays at rest and the bottom pressure is rho g h wit
   // second half second.
   const double p_ref = 1000.0 * 9.81 * 0.2, ds = 3 * s.dx(), zb = s.geometry().z_bottom;
   const double ys[3] = {-0.105, 0.005, 0.105};  // sensor edges fall between particle columns
-  double p_mean[3] = {0, 0, 0};
+  double p_mean[3] = {0, 0, 0}, p_side = 0, p_side_shepard = 0, p_roof = 0, eta_max = 0;
   int samples = 0;
   const double dt = 0.01;
   slosh::RollMotion a;
@@ -54,6 +56,10 @@ TEST_CASE("SPH tank at rest stays at rest and the bottom pressure is rho g h wit
     if (k < 50) continue;
     for (int j = 0; j < 3; ++j)
       p_mean[j] += s.wall_force(ys[j] - 0.5 * ds, ys[j] + 0.5 * ds, zb, zb + s.force_model().support()).z / ds;
+    p_side += tank.sensor_pressure(0);
+    p_side_shepard += tank.sensor_pressure_interpolated(0);
+    p_roof += tank.sensor_pressure(1);
+    for (std::size_t k = 0; k < 2; ++k) eta_max = std::max(eta_max, std::abs(tank.probe_elevation(k)));
     ++samples;
   }
   // Speeds: far below the gravity-wave speed sqrt(g d) = 1.4 m/s (the study's pressure settings:
@@ -61,6 +67,16 @@ TEST_CASE("SPH tank at rest stays at rest and the bottom pressure is rho g h wit
   const LiquidMeasures m = s.measure();
   INFO("max speed after 1 s: " << m.max_speed << " m/s");
   CHECK(m.max_speed < 0.005);
+  // The side-wall sensor 5 cm above the bottom (3 spacings long) reads rho g (d - 0.05), by
+  // both of its methods; the dry roof reads nothing; the probes see the still surface.
+  const double p_side_ref = 1000.0 * 9.81 * 0.15;
+  INFO("side sensor " << p_side / samples << " Pa (wall force), " << p_side_shepard / samples
+                      << " Pa (Shepard), rho g (d - z) = " << p_side_ref << " Pa; roof " << p_roof / samples
+                      << " Pa; largest probe elevation " << eta_max << " m");
+  CHECK(std::abs(p_side / samples / p_side_ref - 1.0) < 0.02);
+  CHECK(std::abs(p_side_shepard / samples / p_side_ref - 1.0) < 0.02);
+  CHECK(p_roof == 0.0);
+  CHECK(eta_max < 0.25 * s.dx());
   for (int j = 0; j < 3; ++j) {
     const double p = p_mean[j] / samples;
     INFO("bottom pressure at y = " << ys[j] << ": " << p << " Pa, rho g d = " << p_ref << " Pa");

@@ -81,10 +81,10 @@ TEST_CASE("Linear modal oracle reproduces the reference numbers of multimodal.md
 // pressure hydrostatic and the velocity that of linear theory (SphSettings::initial_wave).
 TEST_CASE("SPH free sloshing from a small cosine surface oscillates at the linear first natural frequency",
           "[sph]") {
-  SphTank tank(sphtest::settings_from_yaml(slosh_tank("", ", initial_wave: 0.004")));
+  SphTank tank(sphtest::settings_from_yaml(slosh_tank("", ", initial_wave: 0.004, probes: [-0.19]")));
   const double w1 = tank.natural_frequency(), T1 = 2 * std::acos(-1.0) / w1;
   // The centre of mass moves across the tank with the odd modes; mode 1 only is excited.
-  std::vector<double> t, y;
+  std::vector<double> t, y, eta;
   slosh::RollMotion a;
   const double dt = T1 / 50;
   for (int k = 1; k <= 150; ++k) {
@@ -94,6 +94,7 @@ TEST_CASE("SPH free sloshing from a small cosine surface oscillates at the linea
     a = b;
     t.push_back(b.t);
     y.push_back(tank.system().measure().centre_y);
+    eta.push_back(tank.probe_elevation(0));
   }
   // Period from the upward and downward zero crossings (linear interpolation).
   std::vector<double> crossings;
@@ -104,6 +105,13 @@ TEST_CASE("SPH free sloshing from a small cosine surface oscillates at the linea
   const double w = 2 * std::acos(-1.0) / period;
   INFO("SPH " << w << " rad/s, linear theory " << w1 << " rad/s, " << crossings.size() << " crossings");
   CHECK(std::abs(w / w1 - 1.0) < 0.03);
+  // The probe 1 cm from the left wall sees the wave, a sin(sigma_1 t) cos(k_1 0.01 m), a = 4 mm,
+  // less what the weak damping takes over three periods.
+  double ea, eb;
+  sphtest::first_harmonic(t, eta, w, ea, eb);
+  const double expected = 0.004 * std::cos(std::acos(-1.0) / 0.4 * 0.01);
+  INFO("probe elevation amplitude " << std::hypot(ea, eb) << " m, linear theory " << expected << " m");
+  CHECK(std::abs(std::hypot(ea, eb) / expected - 1.0) < 0.15);
 }
 
 TEST_CASE("SPH small forced roll moment matches the linear modal oracle in amplitude and phase", "[sph]") {
