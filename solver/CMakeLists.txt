@@ -5,13 +5,15 @@ add_library(solver
   DensityTreatment.cpp
   ForceRegistry.cpp
   Integrators.cpp
+  ParticleSnapshots.cpp
   SphScene.cpp
   SphSystem.cpp
   SphTank.cpp
   Walls.cpp
 )
 target_include_directories(solver PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(solver PUBLIC shipdynamics)
+target_link_libraries(solver PUBLIC shipdynamics ${HDF5_C_LIBRARIES})
+target_include_directories(solver PRIVATE ${HDF5_C_INCLUDE_DIRS})
 # The pair loop dominates the run time: optimise it fully even in other build types.
 target_compile_options(solver PRIVATE -O3 -ffast-math -fno-finite-math-only)
 if(OpenMP_CXX_FOUND)

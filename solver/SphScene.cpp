@@ -72,6 +72,13 @@ sph::SphTankSettings read_sph_tank_settings(SceneSection& tank, const ShipSite& 
     if (s.walls == "repulsive")
       p.fail("walls", "ghost or dynamic walls for pressure sensors (the wall-force method needs wall particles)");
   }
+  if (p.has("snapshots")) {
+    SceneSection snap = p.section("snapshots");
+    out.snapshot_base = snap.text("file");
+    if (out.snapshot_base.empty()) snap.fail("file", "a file name (without extension)");
+    out.snapshot_interval = snap.number("interval", Range::positive(), "s");
+    snap.finish();
+  }
   if (p.has("probes")) out.probes_y = p.numbers("probes", Range::between(-0.5 * s.breadth, 0.5 * s.breadth), "m");
   p.finish();
   tank.finish();

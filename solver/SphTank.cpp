@@ -41,6 +41,11 @@ SphTank::SphTank(const SphTankSettings& s) : set_(s), sys_(s.sph) {
   moment_force_ = set_.length * m.moment_force;
   moment_kinematic_ = set_.length * m.weight_moment;
   inertia_ = set_.length * m.inertia;
+  if (!set_.snapshot_base.empty()) {
+    snapshots_ = std::make_unique<ParticleSnapshots>(set_.snapshot_base);
+    snapshots_->write(sys_);
+    next_snapshot_ = set_.snapshot_interval;
+  }
 }
 
 double SphTank::natural_frequency() const {
@@ -71,6 +76,10 @@ void SphTank::do_advance(const slosh::RollMotion& a, const slosh::RollMotion& b)
     hv_.push_back(s.measure().angular_momentum);
   });
   measure_end(b, fitted_slope_at_end(ht_, hv_));
+  if (snapshots_ && b.t >= next_snapshot_ - 1e-12) {
+    snapshots_->write(sys_);
+    while (next_snapshot_ <= b.t + 1e-12) next_snapshot_ += set_.snapshot_interval;
+  }
 }
 
 void SphTank::measure_end(const slosh::RollMotion& b, double dH_dt) {

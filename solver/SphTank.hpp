@@ -8,7 +8,11 @@
 // so that liquid_moment(load, phi'') reproduces the measured moment at phi''.
 
 #include "shipdynamics/TankModel.hpp"
+#include "solver/ParticleSnapshots.hpp"
 #include "solver/SphSystem.hpp"
+
+#include <memory>
+#include <string>
 
 #include <vector>
 
@@ -31,6 +35,8 @@ struct SphTankSettings {
   SphSettings sph;
   std::vector<PressureSensor> sensors;
   std::vector<Real> probes_y;     ///< m, free-surface elevation probes at these y
+  std::string snapshot_base;      ///< snapshots to <base>.h5 / <base>.xmf; empty: none
+  Real snapshot_interval = 0.0;   ///< s, between snapshots (at the first coupling time past each multiple)
   Real length = 1.0;              ///< m, tank length along x (2-D results are multiplied by it)
   Real coupling_interval = 0.01;  ///< s, longest interval between advance() calls
   MomentMethod moment_method = MomentMethod::Kinematic;
@@ -77,6 +83,8 @@ class SphTank final : public slosh::TankModel {
   double last_h_ = 0.0;          // H at the end of the last interval (per unit length)
   double moment_force_ = 0.0, moment_kinematic_ = 0.0, inertia_ = 0.0, phi_ddot_ = 0.0;
   LiquidMeasures last_;
+  std::unique_ptr<ParticleSnapshots> snapshots_;
+  double next_snapshot_ = 0.0;
 };
 
 }  // namespace slosh::sph
