@@ -28,6 +28,7 @@ class CellList {
   int cell_z(Real z) const;
   int cells_y() const { return ny_; }
   int cells_z() const { return nz_; }
+  int reach() const { return reach_; }
   int cell_of(Real y, Real z) const { return cell_z(z) * ny_ + cell_y(y); }
 
   /// The cell ranges holding every neighbour of a point: rows cz0..cz1, columns cy0..cy1.

@@ -3,10 +3,11 @@
 // over the kernel and the viscosity so that both are inlined.
 //
 // Symmetric form: each pair is evaluated once and its terms are added to both
-// particles. Determinism: the cell rows are cut into a fixed number of bands,
-// each summed by one thread into its own accumulator in cell order, and the
-// bands are added in a fixed order, so results are bitwise independent of
-// the number of threads.
+// particles. Determinism: the cell rows are cut into a fixed number of bands
+// (set by the geometry, not the thread count), each swept by one thread in
+// cell order; a band's pairs reach only into the first rows of the next band,
+// whose sums go to a halo accumulator added afterwards in a fixed order. So
+// results are bitwise independent of the number of threads.
 //
 // For target a and source b (r_ab = r_a - r_b, F = (1/r) dW/dr):
 //   drho_a/dt += m_b v_ab . r_ab F                                   (continuity)
@@ -58,18 +59,23 @@ class ForceLoop final : public ForceModel {
     const Real* M = src.m.data();
     const SourceKind* KIND = src.kind.data();
 
-    // Symmetric pair evaluation: each pair once, its terms added to both
-    // particles. The cell rows are cut into kBlocks fixed bands, each summed
-    // into its own accumulator by one thread and the bands added in a fixed
-    // order, so the result does not depend on the number of threads.
-    const int nz = cells.cells_z();
-    for (auto& acc : acc_) acc.assign(n);
+    // A band's pairs reach at most `reach` rows into the next band: those
+    // contributions go to the band's halo accumulator, added afterwards.
+    const int nz = cells.cells_z(), ny = cells.cells_y(), reach = cells.reach();
+    const int bands = std::max(1, std::min(kBlocks, nz / reach));
+    own_.assign(n);
+    std::size_t band_begin[kBlocks + 1], halo_end[kBlocks];
+    for (int blk = 0; blk <= bands; ++blk) band_begin[blk] = blk == bands ? n : cells.row_begin(0, nz * blk / bands);
+    for (int blk = 0; blk < bands; ++blk) {
+      const int last = std::min(nz - 1, nz * (blk + 1) / bands + reach - 1);
+      halo_end[blk] = blk + 1 < bands ? cells.row_end(ny - 1, last) : n;
+      halo_[blk].assign_range(band_begin[blk + 1], halo_end[blk], n);
+    }
 #pragma omp parallel for schedule(static, 1) num_threads(s.threads)
-    for (int blk = 0; blk < kBlocks; ++blk) {
-      Accumulator& A = acc_[blk];
-      const int row0 = nz * blk / kBlocks, row1 = nz * (blk + 1) / kBlocks;  // [row0, row1)
-      if (row0 >= row1) continue;
-      const std::size_t a0 = cells.row_begin(0, row0), a1 = cells.row_end(cells.cells_y() - 1, row1 - 1);
+    for (int blk = 0; blk < bands; ++blk) {
+      Accumulator& O = own_;
+      Accumulator& H = halo_[blk];
+      const std::size_t a0 = band_begin[blk], a1 = band_begin[blk + 1];
       std::uint32_t list[kChunk];
       for (std::size_t a = a0; a < a1; ++a) {
         const SourceKind ka = KIND[a];
@@ -78,7 +84,7 @@ class ForceLoop final : public ForceModel {
         const Real rhoa = RHO[a], pa = POR[a], ta = TEN[a], ma = M[a], irhoa = IRHO[a];
         int cy0, cy1, cz0, cz1;
         cells.stencil(ya, za, cy0, cy1, cz0, cz1);
-        Real ay = 0, az = 0, drho = 0, xy = 0, xz = 0, sig = A.sig[a];
+        Real ay = 0, az = 0, drho = 0, xy = 0, xz = 0, sig = O.sig[a];
         int cnt = 0;
         // Pass 2: the pair terms of the collected partners b > a.
         auto pairs = [&]() __attribute__((always_inline)) {
@@ -97,6 +103,7 @@ class ForceLoop final : public ForceModel {
             const Real inv_r2e = 1.0 / (r2 + eta2);
             const Real cont = vr * F;  // continuity: drho_a += m_b cont, drho_b += m_a cont
             const Real sg = std::abs(vr) * inv_r2e;
+            Accumulator& T = b < a1 ? O : H;  // the partner's accumulator: own band or halo
             if (!fa || !fb) {
               // Fluid with a ghost or a boundary particle: pressure and continuity
               // for the fluid particle; a boundary particle integrates its density.
@@ -112,12 +119,12 @@ class ForceLoop final : public ForceModel {
                 ay -= mb * c * dy;
                 az -= mb * c * dz;
                 sig = sg > sig ? sg : sig;
-                if (boundary_partner) A.drho[b] += ma * cont;
+                if (boundary_partner) T.drho[b] += ma * cont;
               } else {
-                A.drho[b] += ma * cont;
-                A.ay[b] += ma * c * dy;
-                A.az[b] += ma * c * dz;
-                A.sig[b] = sg > A.sig[b] ? sg : A.sig[b];
+                T.drho[b] += ma * cont;
+                T.ay[b] += ma * c * dy;
+                T.az[b] += ma * c * dz;
+                T.sig[b] = sg > T.sig[b] ? sg : T.sig[b];
                 if (boundary_partner) drho += mb * cont;
               }
               continue;
@@ -139,20 +146,20 @@ class ForceLoop final : public ForceModel {
               db -= d * ma * irhoa;
             }
             drho += da;
-            A.drho[b] += db;
+            T.drho[b] += db;
             ay -= mb * c * dy;
             az -= mb * c * dz;
-            A.ay[b] += ma * c * dy;
-            A.az[b] += ma * c * dz;
+            T.ay[b] += ma * c * dy;
+            T.az[b] += ma * c * dz;
             if (xsph) {
               const Real cx = xsph_k * w / (rhoa + RHO[b]);
               xy -= cx * mb * dvy;
               xz -= cx * mb * dvz;
-              A.xy[b] += cx * ma * dvy;
-              A.xz[b] += cx * ma * dvz;
+              T.xy[b] += cx * ma * dvy;
+              T.xz[b] += cx * ma * dvz;
             }
             sig = sg > sig ? sg : sig;
-            A.sig[b] = sg > A.sig[b] ? sg : A.sig[b];
+            T.sig[b] = sg > T.sig[b] ? sg : T.sig[b];
           }
           cnt = 0;
         };
@@ -169,12 +176,21 @@ class ForceLoop final : public ForceModel {
           }
         }
         pairs();
-        A.ay[a] += ay;
-        A.az[a] += az;
-        A.drho[a] += drho;
-        A.xy[a] += xy;
-        A.xz[a] += xz;
-        A.sig[a] = sig;
+        O.ay[a] += ay;
+        O.az[a] += az;
+        O.drho[a] += drho;
+        O.xy[a] += xy;
+        O.xz[a] += xz;
+        O.sig[a] = sig;
+      }
+    }
+    // Halos into the next band's first rows (disjoint ranges, fixed order: own sums, then halo).
+    for (int blk = 0; blk + 1 < bands; ++blk) {
+      const Accumulator& H = halo_[blk];
+      for (std::size_t a = band_begin[blk + 1]; a < halo_end[blk]; ++a) {
+        own_.ay[a] += H.ay[a], own_.az[a] += H.az[a], own_.drho[a] += H.drho[a];
+        own_.xy[a] += H.xy[a], own_.xz[a] += H.xz[a];
+        own_.sig[a] = H.sig[a] > own_.sig[a] ? H.sig[a] : own_.sig[a];
       }
     }
     // Fixed-order reduction of the bands into the rates.
@@ -182,11 +198,8 @@ class ForceLoop final : public ForceModel {
     for (long a = 0; a < static_cast<long>(n); ++a) {
       const SourceKind ka = KIND[a];
       if (ka == SourceKind::Ghost) continue;
-      Real ay = 0, az = 0, drho = 0, xy = 0, xz = 0, sig = 0;
-      for (const Accumulator& A : acc_) {
-        ay += A.ay[a], az += A.az[a], drho += A.drho[a], xy += A.xy[a], xz += A.xz[a];
-        sig = A.sig[a] > sig ? A.sig[a] : sig;
-      }
+      const Real ay = own_.ay[a], az = own_.az[a], drho = own_.drho[a], xy = own_.xy[a], xz = own_.xz[a],
+                 sig = own_.sig[a];
       const std::size_t i = src.index[static_cast<std::size_t>(a)];
       if (ka == SourceKind::Boundary) {
         brates.drho[i] = drho;
@@ -320,12 +333,20 @@ class ForceLoop final : public ForceModel {
     void assign(std::size_t n) {
       for (auto* v : {&ay, &az, &drho, &xy, &xz, &sig}) v->assign(n, 0.0);
     }
+    /// Sized n, zero on [a, b) (the only part a halo uses).
+    void assign_range(std::size_t a, std::size_t b, std::size_t n) {
+      for (auto* v : {&ay, &az, &drho, &xy, &xz, &sig}) {
+        v->resize(n);
+        std::fill(v->begin() + static_cast<long>(a), v->begin() + static_cast<long>(std::max(a, b)), 0.0);
+      }
+    }
   };
   static constexpr int kBlocks = 4;  // fixed: the sums must not depend on the thread count
   static constexpr int kChunk = 256;
   Kernel kernel_;
   Viscosity visc_;
-  mutable std::vector<Accumulator> acc_ = std::vector<Accumulator>(kBlocks);
+  mutable Accumulator own_;  // every particle's sums (a band writes its own rows only)
+  mutable std::vector<Accumulator> halo_ = std::vector<Accumulator>(kBlocks);
 };
 
 }  // namespace slosh::sph
