@@ -62,12 +62,24 @@ class ForceLoop final : public ForceModel {
     // A band's pairs reach at most `reach` rows into the next band: those
     // contributions go to the band's halo accumulator, added afterwards.
     const int nz = cells.cells_z(), ny = cells.cells_y(), reach = cells.reach();
-    const int bands = std::max(1, std::min(kBlocks, nz / reach));
+    // Bands of about equal particle counts (the liquid may fill only the
+    // lowest rows), each at least `reach` rows high; set by the particle
+    // distribution alone, never by the thread count.
+    int row_start[kBlocks + 1];
+    int bands = 1;
+    row_start[0] = 0;
+    for (int row = 0; row < nz && bands < kBlocks; ++row) {
+      const std::size_t end = cells.row_end(ny - 1, row);
+      if (end * kBlocks >= n * static_cast<std::size_t>(bands) && row + 1 - row_start[bands - 1] >= reach &&
+          nz - (row + 1) >= reach)
+        row_start[bands++] = row + 1;
+    }
+    row_start[bands] = nz;
     own_.assign(n);
     std::size_t band_begin[kBlocks + 1], halo_end[kBlocks];
-    for (int blk = 0; blk <= bands; ++blk) band_begin[blk] = blk == bands ? n : cells.row_begin(0, nz * blk / bands);
+    for (int blk = 0; blk <= bands; ++blk) band_begin[blk] = blk == bands ? n : cells.row_begin(0, row_start[blk]);
     for (int blk = 0; blk < bands; ++blk) {
-      const int last = std::min(nz - 1, nz * (blk + 1) / bands + reach - 1);
+      const int last = std::min(nz - 1, row_start[blk + 1] + reach - 1);
       halo_end[blk] = blk + 1 < bands ? cells.row_end(ny - 1, last) : n;
       halo_[blk].assign_range(band_begin[blk + 1], halo_end[blk], n);
     }
