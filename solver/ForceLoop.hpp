@@ -75,18 +75,25 @@ class ForceLoop final : public ForceModel {
         row_start[bands++] = row + 1;
     }
     row_start[bands] = nz;
-    own_.assign(n);
+    // acc_ holds 2n entries per field: [0, n) every particle's own sums, [n, 2n)
+    // the halo (written by the band below; the bands' halo ranges are disjoint).
     std::size_t band_begin[kBlocks + 1], halo_end[kBlocks];
     for (int blk = 0; blk <= bands; ++blk) band_begin[blk] = blk == bands ? n : cells.row_begin(0, row_start[blk]);
+    acc_.resize(2 * n);
+    acc_.zero(0, n);
     for (int blk = 0; blk < bands; ++blk) {
       const int last = std::min(nz - 1, row_start[blk + 1] + reach - 1);
       halo_end[blk] = blk + 1 < bands ? cells.row_end(ny - 1, last) : n;
-      halo_[blk].assign_range(band_begin[blk + 1], halo_end[blk], n);
+      acc_.zero(n + band_begin[blk + 1], n + halo_end[blk]);
     }
+    Real* const AY = acc_.ay.data();
+    Real* const AZ = acc_.az.data();
+    Real* const AD = acc_.drho.data();
+    Real* const AXY = acc_.xy.data();
+    Real* const AXZ = acc_.xz.data();
+    Real* const AS = acc_.sig.data();
 #pragma omp parallel for schedule(static, 1) num_threads(s.threads)
     for (int blk = 0; blk < bands; ++blk) {
-      Accumulator& O = own_;
-      Accumulator& H = halo_[blk];
       const std::size_t a0 = band_begin[blk], a1 = band_begin[blk + 1];
       std::uint32_t list[kChunk];
       for (std::size_t a = a0; a < a1; ++a) {
@@ -96,7 +103,7 @@ class ForceLoop final : public ForceModel {
         const Real rhoa = RHO[a], pa = POR[a], ta = TEN[a], ma = M[a], irhoa = IRHO[a];
         int cy0, cy1, cz0, cz1;
         cells.stencil(ya, za, cy0, cy1, cz0, cz1);
-        Real ay = 0, az = 0, drho = 0, xy = 0, xz = 0, sig = O.sig[a];
+        Real ay = 0, az = 0, drho = 0, xy = 0, xz = 0, sig = AS[a];
         int cnt = 0;
         // Pass 2: the pair terms of the collected partners b > a.
         auto pairs = [&]() __attribute__((always_inline)) {
@@ -115,7 +122,7 @@ class ForceLoop final : public ForceModel {
             const Real inv_r2e = 1.0 / (r2 + eta2);
             const Real cont = vr * F;  // continuity: drho_a += m_b cont, drho_b += m_a cont
             const Real sg = std::abs(vr) * inv_r2e;
-            Accumulator& T = b < a1 ? O : H;  // the partner's accumulator: own band or halo
+            const std::size_t t = b < a1 ? b : b + n;  // the partner's slot: own band, or the halo
             if (!fa || !fb) {
               // Fluid with a ghost or a boundary particle: pressure and continuity
               // for the fluid particle; a boundary particle integrates its density.
@@ -131,12 +138,12 @@ class ForceLoop final : public ForceModel {
                 ay -= mb * c * dy;
                 az -= mb * c * dz;
                 sig = sg > sig ? sg : sig;
-                if (boundary_partner) T.drho[b] += ma * cont;
+                if (boundary_partner) AD[t] += ma * cont;
               } else {
-                T.drho[b] += ma * cont;
-                T.ay[b] += ma * c * dy;
-                T.az[b] += ma * c * dz;
-                T.sig[b] = sg > T.sig[b] ? sg : T.sig[b];
+                AD[t] += ma * cont;
+                AY[t] += ma * c * dy;
+                AZ[t] += ma * c * dz;
+                AS[t] = sg > AS[t] ? sg : AS[t];
                 if (boundary_partner) drho += mb * cont;
               }
               continue;
@@ -158,20 +165,20 @@ class ForceLoop final : public ForceModel {
               db -= d * ma * irhoa;
             }
             drho += da;
-            T.drho[b] += db;
+            AD[t] += db;
             ay -= mb * c * dy;
             az -= mb * c * dz;
-            T.ay[b] += ma * c * dy;
-            T.az[b] += ma * c * dz;
+            AY[t] += ma * c * dy;
+            AZ[t] += ma * c * dz;
             if (xsph) {
               const Real cx = xsph_k * w / (rhoa + RHO[b]);
               xy -= cx * mb * dvy;
               xz -= cx * mb * dvz;
-              T.xy[b] += cx * ma * dvy;
-              T.xz[b] += cx * ma * dvz;
+              AXY[t] += cx * ma * dvy;
+              AXZ[t] += cx * ma * dvz;
             }
             sig = sg > sig ? sg : sig;
-            T.sig[b] = sg > T.sig[b] ? sg : T.sig[b];
+            AS[t] = sg > AS[t] ? sg : AS[t];
           }
           cnt = 0;
         };
@@ -188,30 +195,27 @@ class ForceLoop final : public ForceModel {
           }
         }
         pairs();
-        O.ay[a] += ay;
-        O.az[a] += az;
-        O.drho[a] += drho;
-        O.xy[a] += xy;
-        O.xz[a] += xz;
-        O.sig[a] = sig;
+        AY[a] += ay;
+        AZ[a] += az;
+        AD[a] += drho;
+        AXY[a] += xy;
+        AXZ[a] += xz;
+        AS[a] = sig;
       }
     }
     // Halos into the next band's first rows (disjoint ranges, fixed order: own sums, then halo).
-    for (int blk = 0; blk + 1 < bands; ++blk) {
-      const Accumulator& H = halo_[blk];
+    for (int blk = 0; blk + 1 < bands; ++blk)
       for (std::size_t a = band_begin[blk + 1]; a < halo_end[blk]; ++a) {
-        own_.ay[a] += H.ay[a], own_.az[a] += H.az[a], own_.drho[a] += H.drho[a];
-        own_.xy[a] += H.xy[a], own_.xz[a] += H.xz[a];
-        own_.sig[a] = H.sig[a] > own_.sig[a] ? H.sig[a] : own_.sig[a];
+        AY[a] += AY[n + a], AZ[a] += AZ[n + a], AD[a] += AD[n + a];
+        AXY[a] += AXY[n + a], AXZ[a] += AXZ[n + a];
+        AS[a] = AS[n + a] > AS[a] ? AS[n + a] : AS[a];
       }
-    }
     // Fixed-order reduction of the bands into the rates.
 #pragma omp parallel for schedule(static) num_threads(s.threads)
     for (long a = 0; a < static_cast<long>(n); ++a) {
       const SourceKind ka = KIND[a];
       if (ka == SourceKind::Ghost) continue;
-      const Real ay = own_.ay[a], az = own_.az[a], drho = own_.drho[a], xy = own_.xy[a], xz = own_.xz[a],
-                 sig = own_.sig[a];
+      const Real ay = AY[a], az = AZ[a], drho = AD[a], xy = AXY[a], xz = AXZ[a], sig = AS[a];
       const std::size_t i = src.index[static_cast<std::size_t>(a)];
       if (ka == SourceKind::Boundary) {
         brates.drho[i] = drho;
@@ -339,26 +343,22 @@ class ForceLoop final : public ForceModel {
   }
 
  private:
-  // Per-band sums of the symmetric pair loop, by sorted source index.
+  // Sums of the symmetric pair loop, by sorted source index.
   struct Accumulator {
     std::vector<Real> ay, az, drho, xy, xz, sig;
-    void assign(std::size_t n) {
-      for (auto* v : {&ay, &az, &drho, &xy, &xz, &sig}) v->assign(n, 0.0);
+    void resize(std::size_t n) {
+      for (auto* v : {&ay, &az, &drho, &xy, &xz, &sig}) v->resize(n);
     }
-    /// Sized n, zero on [a, b) (the only part a halo uses).
-    void assign_range(std::size_t a, std::size_t b, std::size_t n) {
-      for (auto* v : {&ay, &az, &drho, &xy, &xz, &sig}) {
-        v->resize(n);
+    void zero(std::size_t a, std::size_t b) {
+      for (auto* v : {&ay, &az, &drho, &xy, &xz, &sig})
         std::fill(v->begin() + static_cast<long>(a), v->begin() + static_cast<long>(std::max(a, b)), 0.0);
-      }
     }
   };
   static constexpr int kBlocks = 4;  // fixed: the sums must not depend on the thread count
   static constexpr int kChunk = 256;
   Kernel kernel_;
   Viscosity visc_;
-  mutable Accumulator own_;  // every particle's sums (a band writes its own rows only)
-  mutable std::vector<Accumulator> halo_ = std::vector<Accumulator>(kBlocks);
+  mutable Accumulator acc_;  // [0, n): own sums (a band writes its own rows), [n, 2n): halos
 };
 
 }  // namespace slosh::sph
