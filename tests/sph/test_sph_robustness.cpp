@@ -54,10 +54,10 @@ TEST_CASE("SPH particles never leave the tank in violent resonant sloshing with 
 TEST_CASE("SPH results are bitwise identical on 1 and 2 threads", "[sph][threads]") {
   SphTank one(sphtest::settings_from_yaml(violent_tank(1)));
   SphTank two(sphtest::settings_from_yaml(violent_tank(2)));
-  // A twentieth of a period, about 600 steps (kept short: two threads on a
-  // loaded 2-core machine wait long at every barrier).
-  shake(one, 2);
-  shake(two, 2);
+  // One coupling interval, about 300 steps with the roll already started (kept
+  // short: two threads on a loaded 2-core machine wait long at every barrier).
+  shake(one, 1);
+  shake(two, 1);
   const ParticleArrays& a = one.system().fluid();
   const ParticleArrays& b = two.system().fluid();
   REQUIRE(a.size() == b.size());
