@@ -52,15 +52,22 @@ class MultimodalTank final : public TankModel {
   /// Throws TankModelError when the tank itself is outside the model's range
   /// (unless force_invalid, which records a warning instead).
   explicit MultimodalTank(const MultimodalTankParameters& p);
+  // The inertia and the guard refer to coef_: the tank stays where it was built.
+  MultimodalTank(const MultimodalTank&) = delete;
+  MultimodalTank& operator=(const MultimodalTank&) = delete;
 
   std::string kind() const override { return "multimodal"; }
   double natural_frequency() const override { return coef_.sigma[0]; }
   int dof() const override { return coef_.modes; }
   void load(const RollMotion& m, const double* q, const double* q_dot, TankLoad& out) const override;
-  void check(const RollMotion& m, const double* q, const double* q_dot) const override;
+  void check(const RollMotion& m, const double* q, const double* q_dot) override;
   std::vector<Channel> channels() const override;
   void sample(const RollMotion& m, const double* q, const double* q_dot, const double* q_ddot,
               double* values) const override;
+
+  /// channels(): beta_1..beta_N (m), beta_dot_1..beta_dot_N (m/s), then the
+  /// free-surface elevation in tank axes at the port wall (y = +B/2) and the
+  /// starboard wall (y = -B/2), m.
 
   /// Lateral force of the liquid on the tank along the tank's y axis (N, whole
   /// tank), linearised (section 3), with the sway of O eta2'' = -l phi''.
@@ -80,7 +87,7 @@ class MultimodalTank final : public TankModel {
   std::vector<double> xi_;
   Eigen::VectorXd c_;
   double I_l_ = 0.0;
-  mutable std::array<bool, 6> warned_{};  // one warning per limit when forced
+  std::array<bool, 6> warned_{};  // one warning per limit when forced
 };
 
 }  // namespace slosh::multimodal

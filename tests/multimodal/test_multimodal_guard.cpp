@@ -34,7 +34,7 @@ std::unique_ptr<TankModel> tank_from(const std::string& yaml, const ShipSite& si
 const std::string case1 = "model: multimodal\nbreadth: 0.1665\nlength: 1.0\ndepth: 0.056\nheight: 0.098\n";
 
 /// Rolls the tank on a rig with theta_a sin(w t), calling check() every 1/32 period.
-void roll_and_check(const TankModel& tank, double theta, double w, int periods) {
+void roll_and_check(TankModel& tank, double theta, double w, int periods) {
   RollHistory r{[=](double t) { return theta * std::sin(w * t); }, [=](double t) { return theta * w * std::cos(w * t); },
                 [=](double t) { return -theta * w * w * std::sin(w * t); }};
   PrescribedRoll rig(tank, r, 1e-9, 1e-14);
@@ -56,7 +56,7 @@ TEST_CASE("Case1SceneBuildsTheFiniteDepthTankWithItsLiquidAtG", "[multimodal]") 
   CHECK_THAT(mm.parameters().axis_offset, WithinAbs(0.028, 1e-15));  // O at h/2 above G
   CHECK(mm.damping_ratios()[0] > 0.0);
   CHECK(t->warnings().empty());
-  CHECK(t->channels().size() == 13);
+  CHECK(t->channels().size() == 24);  // beta_n, beta_dot_n, both walls
 }
 
 TEST_CASE("Case2SceneIsRefusedNamingTheDepthLimitAndTheSphModel", "[multimodal]") {
