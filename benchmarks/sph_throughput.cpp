@@ -5,7 +5,7 @@
 // wall second, particle-steps per wall second (fluid + wall particles, one
 // step counting once, as in the peer benchmark).
 //
-//   sph_throughput SCENE.yaml [--duration S] [--threads N] [--walls NAME] [--density NAME]
+//   sph_throughput SCENE.yaml [--duration S] [--threads N] [--walls NAME] [--density NAME] [--particles N]
 
 #include "shipdynamics/SceneSection.hpp"
 #include "solver/SphScene.hpp"
@@ -28,7 +28,8 @@
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::cerr << "usage: sph_throughput SCENE.yaml [--duration S] [--threads N] [--walls NAME] [--density NAME]\n";
+    std::cerr << "usage: sph_throughput SCENE.yaml [--duration S] [--threads N] [--walls NAME] [--density NAME]"
+                 " [--particles N]\n";
     return 2;
   }
   try {
@@ -45,6 +46,9 @@ int main(int argc, char** argv) {
       } else if (k == "--density") {
         root["tank"]["sph"]["density"] = v;
         if (v != "delta") root["tank"]["sph"].remove("delta");
+      } else if (k == "--particles") {
+        root["tank"]["sph"].remove("spacing");
+        root["tank"]["sph"]["particles"] = std::atoi(v.c_str());
       } else throw std::runtime_error("unknown option " + k);
     }
     std::ostringstream text;

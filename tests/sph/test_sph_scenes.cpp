@@ -30,7 +30,8 @@ TEST_CASE("Shipped SPH scenes give the reference study's particle counts", "[sph
   };
   for (const Case c : {Case{"tankA_antiroll_sph.yaml", 2541}, Case{"tankB_lng_case1_sph.yaml", 9300},
                        Case{"tankB_lng_case2_sph.yaml", 9300}, Case{"tankB_lng_case3_sph.yaml", 9300},
-                       Case{"tankB_lng_case4_sph.yaml", 9300}, Case{"bench_tankB_dp5mm.yaml", 3114}}) {
+                       Case{"tankB_lng_case4_sph.yaml", 9300}, Case{"bench_tankB_dp5mm.yaml", 3114},
+                       Case{"bench_barge_case1_tank.yaml", 3200}}) {
     const SphTankSettings s = read_scene_tank(c.file);
     const SphSystem sys(s.sph);
     INFO(c.file << ": " << sys.fluid().size() << " fluid particles");
