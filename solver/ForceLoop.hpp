@@ -3,10 +3,11 @@
 // over the kernel and the viscosity so that both are inlined.
 //
 // Symmetric form: each pair is evaluated once and its terms are added to both
-// particles. Determinism: the cell rows are cut into a fixed number of bands,
-// each summed by one thread into its own accumulator in cell order, and the
-// bands are added in a fixed order, so results are bitwise independent of
-// the number of threads.
+// particles. Determinism: the cell rows are cut into a fixed number of bands
+// (set by the geometry, not the thread count), each swept by one thread in
+// cell order; a band's pairs reach only into the first rows of the next band,
+// whose sums go to a halo accumulator added afterwards in a fixed order. So
+// results are bitwise independent of the number of threads.
 //
 // For target a and source b (r_ab = r_a - r_b, F = (1/r) dW/dr):
 //   drho_a/dt += m_b v_ab . r_ab F                                   (continuity)
@@ -58,18 +59,42 @@ class ForceLoop final : public ForceModel {
     const Real* M = src.m.data();
     const SourceKind* KIND = src.kind.data();
 
-    // Symmetric pair evaluation: each pair once, its terms added to both
-    // particles. The cell rows are cut into kBlocks fixed bands, each summed
-    // into its own accumulator by one thread and the bands added in a fixed
-    // order, so the result does not depend on the number of threads.
-    const int nz = cells.cells_z();
-    for (auto& acc : acc_) acc.assign(n);
+    // A band's pairs reach at most `reach` rows into the next band: those
+    // contributions go to the band's halo accumulator, added afterwards.
+    const int nz = cells.cells_z(), ny = cells.cells_y(), reach = cells.reach();
+    // Bands of about equal particle counts (the liquid may fill only the
+    // lowest rows), each at least `reach` rows high; set by the particle
+    // distribution alone, never by the thread count.
+    int row_start[kBlocks + 1];
+    int bands = 1;
+    row_start[0] = 0;
+    for (int row = 0; row < nz && bands < kBlocks; ++row) {
+      const std::size_t end = cells.row_end(ny - 1, row);
+      if (end * kBlocks >= n * static_cast<std::size_t>(bands) && row + 1 - row_start[bands - 1] >= reach &&
+          nz - (row + 1) >= reach)
+        row_start[bands++] = row + 1;
+    }
+    row_start[bands] = nz;
+    // acc_ holds 2n entries per field: [0, n) every particle's own sums, [n, 2n)
+    // the halo (written by the band below; the bands' halo ranges are disjoint).
+    std::size_t band_begin[kBlocks + 1], halo_end[kBlocks];
+    for (int blk = 0; blk <= bands; ++blk) band_begin[blk] = blk == bands ? n : cells.row_begin(0, row_start[blk]);
+    acc_.resize(2 * n);
+    acc_.zero(0, n);
+    for (int blk = 0; blk < bands; ++blk) {
+      const int last = std::min(nz - 1, row_start[blk + 1] + reach - 1);
+      halo_end[blk] = blk + 1 < bands ? cells.row_end(ny - 1, last) : n;
+      acc_.zero(n + band_begin[blk + 1], n + halo_end[blk]);
+    }
+    Real* const AY = acc_.ay.data();
+    Real* const AZ = acc_.az.data();
+    Real* const AD = acc_.drho.data();
+    Real* const AXY = acc_.xy.data();
+    Real* const AXZ = acc_.xz.data();
+    Real* const AS = acc_.sig.data();
 #pragma omp parallel for schedule(static, 1) num_threads(s.threads)
-    for (int blk = 0; blk < kBlocks; ++blk) {
-      Accumulator& A = acc_[blk];
-      const int row0 = nz * blk / kBlocks, row1 = nz * (blk + 1) / kBlocks;  // [row0, row1)
-      if (row0 >= row1) continue;
-      const std::size_t a0 = cells.row_begin(0, row0), a1 = cells.row_end(cells.cells_y() - 1, row1 - 1);
+    for (int blk = 0; blk < bands; ++blk) {
+      const std::size_t a0 = band_begin[blk], a1 = band_begin[blk + 1];
       std::uint32_t list[kChunk];
       for (std::size_t a = a0; a < a1; ++a) {
         const SourceKind ka = KIND[a];
@@ -78,7 +103,7 @@ class ForceLoop final : public ForceModel {
         const Real rhoa = RHO[a], pa = POR[a], ta = TEN[a], ma = M[a], irhoa = IRHO[a];
         int cy0, cy1, cz0, cz1;
         cells.stencil(ya, za, cy0, cy1, cz0, cz1);
-        Real ay = 0, az = 0, drho = 0, xy = 0, xz = 0, sig = A.sig[a];
+        Real ay = 0, az = 0, drho = 0, xy = 0, xz = 0, sig = AS[a];
         int cnt = 0;
         // Pass 2: the pair terms of the collected partners b > a.
         auto pairs = [&]() __attribute__((always_inline)) {
@@ -97,6 +122,7 @@ class ForceLoop final : public ForceModel {
             const Real inv_r2e = 1.0 / (r2 + eta2);
             const Real cont = vr * F;  // continuity: drho_a += m_b cont, drho_b += m_a cont
             const Real sg = std::abs(vr) * inv_r2e;
+            const std::size_t t = b < a1 ? b : b + n;  // the partner's slot: own band, or the halo
             if (!fa || !fb) {
               // Fluid with a ghost or a boundary particle: pressure and continuity
               // for the fluid particle; a boundary particle integrates its density.
@@ -112,12 +138,12 @@ class ForceLoop final : public ForceModel {
                 ay -= mb * c * dy;
                 az -= mb * c * dz;
                 sig = sg > sig ? sg : sig;
-                if (boundary_partner) A.drho[b] += ma * cont;
+                if (boundary_partner) AD[t] += ma * cont;
               } else {
-                A.drho[b] += ma * cont;
-                A.ay[b] += ma * c * dy;
-                A.az[b] += ma * c * dz;
-                A.sig[b] = sg > A.sig[b] ? sg : A.sig[b];
+                AD[t] += ma * cont;
+                AY[t] += ma * c * dy;
+                AZ[t] += ma * c * dz;
+                AS[t] = sg > AS[t] ? sg : AS[t];
                 if (boundary_partner) drho += mb * cont;
               }
               continue;
@@ -139,20 +165,20 @@ class ForceLoop final : public ForceModel {
               db -= d * ma * irhoa;
             }
             drho += da;
-            A.drho[b] += db;
+            AD[t] += db;
             ay -= mb * c * dy;
             az -= mb * c * dz;
-            A.ay[b] += ma * c * dy;
-            A.az[b] += ma * c * dz;
+            AY[t] += ma * c * dy;
+            AZ[t] += ma * c * dz;
             if (xsph) {
               const Real cx = xsph_k * w / (rhoa + RHO[b]);
               xy -= cx * mb * dvy;
               xz -= cx * mb * dvz;
-              A.xy[b] += cx * ma * dvy;
-              A.xz[b] += cx * ma * dvz;
+              AXY[t] += cx * ma * dvy;
+              AXZ[t] += cx * ma * dvz;
             }
             sig = sg > sig ? sg : sig;
-            A.sig[b] = sg > A.sig[b] ? sg : A.sig[b];
+            AS[t] = sg > AS[t] ? sg : AS[t];
           }
           cnt = 0;
         };
@@ -169,24 +195,27 @@ class ForceLoop final : public ForceModel {
           }
         }
         pairs();
-        A.ay[a] += ay;
-        A.az[a] += az;
-        A.drho[a] += drho;
-        A.xy[a] += xy;
-        A.xz[a] += xz;
-        A.sig[a] = sig;
+        AY[a] += ay;
+        AZ[a] += az;
+        AD[a] += drho;
+        AXY[a] += xy;
+        AXZ[a] += xz;
+        AS[a] = sig;
       }
     }
+    // Halos into the next band's first rows (disjoint ranges, fixed order: own sums, then halo).
+    for (int blk = 0; blk + 1 < bands; ++blk)
+      for (std::size_t a = band_begin[blk + 1]; a < halo_end[blk]; ++a) {
+        AY[a] += AY[n + a], AZ[a] += AZ[n + a], AD[a] += AD[n + a];
+        AXY[a] += AXY[n + a], AXZ[a] += AXZ[n + a];
+        AS[a] = AS[n + a] > AS[a] ? AS[n + a] : AS[a];
+      }
     // Fixed-order reduction of the bands into the rates.
 #pragma omp parallel for schedule(static) num_threads(s.threads)
     for (long a = 0; a < static_cast<long>(n); ++a) {
       const SourceKind ka = KIND[a];
       if (ka == SourceKind::Ghost) continue;
-      Real ay = 0, az = 0, drho = 0, xy = 0, xz = 0, sig = 0;
-      for (const Accumulator& A : acc_) {
-        ay += A.ay[a], az += A.az[a], drho += A.drho[a], xy += A.xy[a], xz += A.xz[a];
-        sig = A.sig[a] > sig ? A.sig[a] : sig;
-      }
+      const Real ay = AY[a], az = AZ[a], drho = AD[a], xy = AXY[a], xz = AXZ[a], sig = AS[a];
       const std::size_t i = src.index[static_cast<std::size_t>(a)];
       if (ka == SourceKind::Boundary) {
         brates.drho[i] = drho;
@@ -279,6 +308,21 @@ class ForceLoop final : public ForceModel {
     return f;
   }
 
+  Real fluid_fraction_at(const SourceParticles& src, const CellList& cells, Vec2 pt) const override {
+    const Real supp2 = kernel_.support() * kernel_.support();
+    int cy0, cy1, cz0, cz1;
+    cells.stencil(pt.y, pt.z, cy0, cy1, cz0, cz1);
+    Real c = 0;
+    for (int row = cz0; row <= cz1; ++row)
+      for (std::size_t b = cells.row_begin(cy0, row), e = cells.row_end(cy1, row); b < e; ++b) {
+        if (src.kind[b] != SourceKind::Fluid) continue;
+        const Real dy = src.y[b] - pt.y, dz = src.z[b] - pt.z;
+        const Real r2 = dy * dy + dz * dz;
+        if (r2 < supp2) c += kernel_.W(std::sqrt(r2)) * src.m[b] * src.inv_rho[b];
+      }
+    return c;
+  }
+
   bool pressure_at(const SourceParticles& src, const CellList& cells, Vec2 pt, Real& p_out) const override {
     const Real supp2 = kernel_.support() * kernel_.support();
     int cy0, cy1, cz0, cz1;
@@ -299,18 +343,22 @@ class ForceLoop final : public ForceModel {
   }
 
  private:
-  // Per-band sums of the symmetric pair loop, by sorted source index.
+  // Sums of the symmetric pair loop, by sorted source index.
   struct Accumulator {
     std::vector<Real> ay, az, drho, xy, xz, sig;
-    void assign(std::size_t n) {
-      for (auto* v : {&ay, &az, &drho, &xy, &xz, &sig}) v->assign(n, 0.0);
+    void resize(std::size_t n) {
+      for (auto* v : {&ay, &az, &drho, &xy, &xz, &sig}) v->resize(n);
+    }
+    void zero(std::size_t a, std::size_t b) {
+      for (auto* v : {&ay, &az, &drho, &xy, &xz, &sig})
+        std::fill(v->begin() + static_cast<long>(a), v->begin() + static_cast<long>(std::max(a, b)), 0.0);
     }
   };
   static constexpr int kBlocks = 4;  // fixed: the sums must not depend on the thread count
   static constexpr int kChunk = 256;
   Kernel kernel_;
   Viscosity visc_;
-  mutable std::vector<Accumulator> acc_ = std::vector<Accumulator>(kBlocks);
+  mutable Accumulator acc_;  // [0, n): own sums (a band writes its own rows), [n, 2n): halos
 };
 
 }  // namespace slosh::sph
