@@ -1,6 +1,11 @@
-# Benchmarks print figures; they are not tests.
+# Benchmarks: executables that print figures (never part of the test suite).
 add_executable(sph_throughput sph_throughput.cpp)
 target_link_libraries(sph_throughput PRIVATE solver)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 set(_flags "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}}, solver -O3, OpenMP ${OpenMP_CXX_FOUND}")
 target_compile_definitions(sph_throughput PRIVATE "SLOSH_BUILD_FLAGS=\"${_flags}\"")
+
+# The multimodal tank: case-1 sweep time and cost against error (issue 3 section 6).
+add_executable(multimodal_bench multimodal_bench.cpp)
+target_link_libraries(multimodal_bench PRIVATE shipdynamics multimodal)
+target_compile_definitions(multimodal_bench PRIVATE SLOSH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

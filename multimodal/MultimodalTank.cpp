@@ -60,37 +60,40 @@ double MultimodalTank::lateral_force(const RollMotion& m, const double* q_ddot) 
   return p_.length * (-rho * B * h * ((h / 2.0 - l) * m.phi_ddot + g * m.phi) - rho * s);
 }
 
-void MultimodalTank::check(const RollMotion& m, const double* q, const double* qd) const {
+void MultimodalTank::check(const RollMotion& m, const double* q, const double* qd) {
   const auto v = guard_.judge_state(m.t, q, qd, p_.formulation == Formulation::asymptotic);
   if (!v) return;
   if (!p_.force_invalid || v.limit == ValidityLimit::not_finite) throw TankModelError(v.message);
   auto& warned = warned_[static_cast<int>(v.limit)];
   if (warned) return;
   warned = true;
-  // check() is const in the interface, but a forced run must record its
-  // warning; the tank object itself is never const (it is owned by a unique_ptr).
-  const_cast<MultimodalTank*>(this)->add_warning("forced past the validity guard: " + v.message);
+  add_warning("forced past the validity guard: " + v.message);
 }
 
 std::vector<Channel> MultimodalTank::channels() const {
   std::vector<Channel> ch;
   for (int n = 1; n <= coef_.modes; ++n) ch.push_back({"beta_" + std::to_string(n), "m"});
+  // The modal velocities too: with the amplitudes they are the whole tank
+  // state, so that energies can be computed from a history.
+  for (int n = 1; n <= coef_.modes; ++n) ch.push_back({"beta_dot_" + std::to_string(n), "m/s"});
   // Elevation above the calm level, in tank axes, at the walls y = +B/2 (port) and -B/2.
   ch.push_back({"zeta_port_wall", "m"});
   ch.push_back({"zeta_starboard_wall", "m"});
   return ch;
 }
 
-void MultimodalTank::sample(const RollMotion&, const double* q, const double*, const double*,
+void MultimodalTank::sample(const RollMotion&, const double* q, const double* q_dot, const double*,
                             double* values) const {
   double port = 0.0, starboard = 0.0;
-  for (int n = 0; n < coef_.modes; ++n) {
+  const int N = coef_.modes;
+  for (int n = 0; n < N; ++n) {
     values[n] = q[n];
+    values[N + n] = q_dot[n];
     port += ((n + 1) % 2 ? -1.0 : 1.0) * q[n];  // f_n(B/2) = cos(n pi) = (-1)^n
     starboard += q[n];                          // f_n(-B/2) = 1
   }
-  values[coef_.modes] = port;
-  values[coef_.modes + 1] = starboard;
+  values[2 * N] = port;
+  values[2 * N + 1] = starboard;
 }
 
 }  // namespace slosh::multimodal

@@ -12,15 +12,7 @@ using namespace slosh;
 
 namespace {
 
-RollRunResult simulate(const RollEquation& eq, TankModel& tank, double t_end, double phi0, double rtol = 1e-11,
-                       double dt = 0.01) {
-  CoupledSettings cs;
-  cs.solver.rtol = rtol;
-  cs.solver.atol = rtol * 1e-3;
-  cs.sample_interval = dt;
-  CoupledRoll sim(eq, tank, cs);
-  return sim.run(t_end, phi0, 0.0);
-}
+using test::simulate;
 
 /// Times and values of the maxima (phi > 0 extrema).
 std::vector<RollExtremum> maxima(const RollRunResult& r) {
@@ -87,13 +79,7 @@ TEST_CASE("IntegratorErrorFallsWithToleranceAndStaysNearIt", "[ship][roll][solve
   const double T = wave.period();
   auto phi = [&](OdeMethod m, double rtol) {
     NoTank none;
-    CoupledSettings cs;
-    cs.solver.method = m;
-    cs.solver.rtol = rtol;
-    cs.solver.atol = rtol * 1e-2;
-    cs.sample_interval = T / 16;
-    CoupledRoll sim(eq, none, cs);
-    return sim.run(30 * T, 0.0, 0.0).history.column("phi");
+    return simulate(eq, none, 30 * T, 0.0, rtol, T / 16, m, rtol * 1e-2).history.column("phi");
   };
   for (OdeMethod m : {OdeMethod::CvodeAdams, OdeMethod::CvodeBdf, OdeMethod::ArkodeVerner8}) {
     INFO("method " << ode_method_name(m));
@@ -127,12 +113,8 @@ TEST_CASE("DefaultToleranceReachesOneInAMillionInRollAmplitude", "[ship][roll][s
   const double T = wave.period();
   auto amplitude = [&](double rtol, double atol) {
     NoTank none;
-    CoupledSettings cs;
-    cs.solver.rtol = rtol;
-    cs.solver.atol = atol;
-    cs.sample_interval = T / 64;
-    CoupledRoll sim(eq, none, cs);
-    return steady_amplitude(sim.run(30 * T, 0.0, 0.0), T, 3, 0.005).amplitude;
+    return steady_amplitude(simulate(eq, none, 30 * T, 0.0, rtol, T / 64, OdeMethod::CvodeAdams, atol), T, 3, 0.005)
+        .amplitude;
   };
   const SolverSettings defaults;
   const double ref = amplitude(1e-13, 1e-15);
@@ -224,4 +206,33 @@ TEST_CASE("StaggeredCouplingConvergesToTheImplicitSystemAsTheIntervalShrinks", "
     CHECK(order > (p == LoadPredictor::Linear ? 1.8 : 0.8));
     CHECK(err[3] < (p == LoadPredictor::Linear ? 1e-4 : 1e-2));
   }
+}
+
+namespace {
+/// A tank that leaves its model's range at a given time.
+class FailingTank final : public TankModel {
+ public:
+  explicit FailingTank(double t_fail) : t_fail_(t_fail) {}
+  std::string kind() const override { return "failing"; }
+  void load(const RollMotion&, const double*, const double*, TankLoad& out) const override {
+    out.inertia = 0.0;
+    out.moment = 0.0;
+  }
+  void check(const RollMotion& m, const double*, const double*) override {
+    if (m.t > t_fail_) throw TankModelError("test tank: out of range at t = " + std::to_string(m.t));
+  }
+ private:
+  double t_fail_;
+};
+}  // namespace
+
+TEST_CASE("RunThatFailsKeepsItsHistoryAndSaysWhy", "[ship][coupling]") {
+  const Ship s = test::barge();
+  const RollEquation eq(s, s.hydro.at(6.14), RegularWave{6.14, 7.35e-3, {}});
+  FailingTank tank(2.0);
+  const RollRunResult r = simulate(eq, tank, 10.0, 0.0);
+  CHECK_THAT(r.failure, Catch::Contains("out of range"));
+  CHECK(r.t_end <= 2.0 + 1e-12);
+  CHECK(r.t_end > 1.98);
+  CHECK(r.history.rows() == static_cast<std::size_t>(std::lround(r.t_end / 0.01)) + 1);
 }
