@@ -103,6 +103,7 @@ void SphSystem::start_at(const RollMotion& m) {
 }
 
 void SphSystem::constrain() {
+  keep_inside(geo_, fluid_, pair_.threads);
   walls_->constrain(fluid_);
   walls_->constrain_boundary(eos_);
 }

@@ -86,7 +86,7 @@ class SphSystem {
   // Used by the integrators and the density treatments:
   /// Rates of the current state at time t (frame from the motion interval).
   void evaluate(Real t);
-  /// The walls' kinematic conditions after a state update.
+  /// The walls' kinematic conditions after a state update: impermeability (keep_inside), then the wall treatment's own.
   void constrain();
   /// Courant time step from the last evaluation (sph.md), also bounded by the force criterion.
   Real stable_dt() const;

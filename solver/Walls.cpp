@@ -155,6 +155,30 @@ void RepulsiveBoundaryParticles::add_wall_forces(const ParticleArrays& fl, Parti
   }
 }
 
+// ------------------------------------------------------------ impermeability
+void keep_inside(const TankGeometry& g, ParticleArrays& f, int threads) {
+  const long n = static_cast<long>(f.size());
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (long i = 0; i < n; ++i) {
+    Real& y = f.y[i];
+    Real& z = f.z[i];
+    if (y <= g.y_left) {
+      y = 2.0 * g.y_left - y;
+      if (f.vy[i] < 0.0) f.vy[i] = 0.0;
+    } else if (y >= g.y_right) {
+      y = 2.0 * g.y_right - y;
+      if (f.vy[i] > 0.0) f.vy[i] = 0.0;
+    }
+    if (z <= g.z_bottom) {
+      z = 2.0 * g.z_bottom - z;
+      if (f.vz[i] < 0.0) f.vz[i] = 0.0;
+    } else if (z >= g.z_roof) {
+      z = 2.0 * g.z_roof - z;
+      if (f.vz[i] > 0.0) f.vz[i] = 0.0;
+    }
+  }
+}
+
 // ----------------------------------------------------------------- registry
 std::vector<std::string> wall_names() { return {"ghost", "dynamic", "repulsive"}; }
 

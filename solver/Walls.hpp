@@ -91,6 +91,17 @@ class RepulsiveBoundaryParticles final : public Walls {
   Real dp_y_, dp_z_;
 };
 
+/// Impermeability, common to every wall treatment: a fluid particle that a
+/// state update carried onto or past a wall is reflected back inside (its
+/// distance past the wall becomes its distance inside) and loses its velocity
+/// component into that wall; the tangential velocity is kept. The ghost
+/// force vanishes as a particle reaches its own mirror (grad W -> 0 as r -> 0)
+/// and the position update adds dt^2/2 a, so without this a particle can creep
+/// through a ghost wall; dynamic and repulsive walls can be passed by a fast
+/// particle in one step. A particle still outside after the reflection (more
+/// than a tank's width past) is left for SphSystem::check_state to report.
+void keep_inside(const TankGeometry& g, ParticleArrays& fluid, int threads);
+
 std::vector<std::string> wall_names();
 /// mass: fluid particle mass (kg/m), given to dynamic boundary particles.
 std::unique_ptr<Walls> make_walls(const std::string& name, TankGeometry g, Real h, Real support, Real dx,

@@ -33,6 +33,7 @@ set(sph_tests
   sph/test_sph_robustness.cpp
   sph/test_sph_scenes.cpp
   sph/test_sph_snapshots.cpp
+  sph/test_sph_walls.cpp
 )
 
 add_executable(slosh_tests test_main.cpp ${ship_tests} ${multimodal_tests} ${sph_tests})
