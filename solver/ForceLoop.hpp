@@ -15,7 +15,7 @@
 //   dv_a/dt   -= m_b (P_a/rho_a^2 + P_b/rho_b^2 + Pi_ab + R_ab) F r_ab
 //   XSPH:      u_a -= eps m_b v_ab W_ab / rho_ab                     (fluid pairs)
 // Pi_ab only between fluid particles (walls are free-slip); R_ab the
-// tensile correction (R_a + R_b) (W_ab / W(dx))^4.
+// tensile correction (TensileCorrection.hpp).
 
 #include "solver/ForceModel.hpp"
 
@@ -47,6 +47,7 @@ class ForceLoop final : public ForceModel {
     const Real hgy = s.rho0 / (s.sound_speed * s.sound_speed) * s.g.y;
     const Real hgz = s.rho0 / (s.sound_speed * s.sound_speed) * s.g.z;
     const bool need_w = s.xsph || s.tensile, xsph = s.xsph, tensile = s.tensile;
+    const TensileForm tform = s.tensile_form;
     const Real xsph_k = 2.0 * s.xsph_eps;
     const Real* Y = src.y.data();
     const Real* Z = src.z.data();
@@ -121,10 +122,7 @@ class ForceLoop final : public ForceModel {
               // for the fluid particle; a boundary particle integrates its density.
               const bool boundary_partner = (fa ? kb : ka) == SourceKind::Boundary;
               Real pterm = pa + POR[b];
-              if (tensile) {
-                const Real f = kernel_.W(r) * inv_wdx, f2 = f * f;
-                pterm += (ta + TEN[b]) * f2 * f2;
-              }
+              if (tensile) pterm += tensile_pair_term(tform, ta, TEN[b], pa, POR[b], kernel_.W(r) * inv_wdx);
               const Real c = pterm * F;
               if (fa) {
                 drho += mb * cont;
@@ -145,10 +143,7 @@ class ForceLoop final : public ForceModel {
             Real w = 0.0;
             if (need_w) w = kernel_.W(r);
             Real pterm = pa + POR[b] + visc_.Pi(vr, inv_r2e, rhoa, RHO[b]);
-            if (tensile) {
-              const Real f = w * inv_wdx, f2 = f * f;
-              pterm += (ta + TEN[b]) * f2 * f2;
-            }
+            if (tensile) pterm += tensile_pair_term(tform, ta, TEN[b], pa, POR[b], w * inv_wdx);
             const Real c = pterm * F;
             Real da = mb * cont, db = ma * cont;
             if (diffusion) {

@@ -7,6 +7,7 @@
 #include "solver/CellList.hpp"
 #include "solver/ParticleArrays.hpp"
 #include "solver/SourceParticles.hpp"
+#include "solver/TensileCorrection.hpp"
 
 #include <memory>
 #include <string>
@@ -23,6 +24,7 @@ struct PairSettings {
   bool xsph = false;
   Real xsph_eps = 0.5;
   bool tensile = false;
+  TensileForm tensile_form = TensileForm::Monaghan;
   Real delta = 0.0;             ///< Fourtakas density diffusion coefficient; 0 = off
   Vec2 g{0.0, -9.81};           ///< m/s^2, gravity in the tank frame (hydrostatic part of delta-SPH)
   int threads = 1;

@@ -4,6 +4,7 @@
 // particles), gathered once per evaluation and then copied in cell order so
 // that the pair loop reads contiguous memory.
 
+#include "solver/TensileCorrection.hpp"
 #include "solver/Types.hpp"
 
 #include <cstddef>
@@ -18,7 +19,7 @@ struct SourceParticles {
   std::vector<Real> y, z, vy, vz, rho, p;
   std::vector<Real> p_over_rho2;  ///< P / rho^2 (momentum equation)
   std::vector<Real> inv_rho;      ///< 1 / rho
-  std::vector<Real> tensile;      ///< R = eps_t |P| / rho^2 where P < 0, else 0 (Monaghan 2000)
+  std::vector<Real> tensile;      ///< the particle's term T of the tensile correction (TensileCorrection.hpp)
   std::vector<Real> m;            ///< kg/m
   std::vector<SourceKind> kind;
   std::vector<std::uint32_t> index;  ///< fluid index (Fluid), boundary index (Boundary), fluid parent (Ghost)
@@ -46,8 +47,8 @@ struct SourceParticles {
     kind.push_back(k);
     index.push_back(idx);
   }
-  /// Fills p_over_rho2 and tensile from p and rho.
-  void finalize(Real tensile_eps) {
+  /// Fills p_over_rho2, inv_rho and tensile from p and rho (coefficient 0: no correction).
+  void finalize(TensileForm form, Real tensile_coefficient) {
     const std::size_t n = size();
     p_over_rho2.resize(n);
     inv_rho.resize(n);
@@ -56,7 +57,7 @@ struct SourceParticles {
       inv_rho[i] = 1.0 / rho[i];
       const Real r2 = inv_rho[i] * inv_rho[i];
       p_over_rho2[i] = p[i] * r2;
-      tensile[i] = p[i] < 0.0 ? -tensile_eps * p[i] * r2 : 0.0;
+      tensile[i] = tensile_particle_term(form, tensile_coefficient, p[i], r2);
     }
   }
   /// this = other permuted by order (this[k] = other[order[k]]).

@@ -39,7 +39,13 @@ sph::SphTankSettings read_sph_tank_settings(SceneSection& tank, const ShipSite& 
   s.xsph = p.flag("xsph", false);
   if (s.xsph) s.xsph_eps = p.number("xsph_epsilon", 0.5, Range::between(0.0, 1.0), "-");
   s.tensile_correction = p.flag("tensile_correction", false);
-  if (s.tensile_correction) s.tensile_eps = p.number("tensile_epsilon", 0.2, Range::between(0.0, 1.0), "-");
+  if (s.tensile_correction) {
+    s.tensile_form = p.choice("tensile_form", sph::tensile_form_names(), "monaghan");
+    if (s.tensile_form == "monaghan")
+      s.tensile_eps = p.number("tensile_epsilon", 0.2, Range::between(0.0, 1.0), "-");
+    else
+      s.tensile_zeta = p.number("tensile_zeta", 0.01, Range::between(0.0, 1.0), "-");
+  }
   s.sound_speed = p.number("sound_speed", 20.0 * std::sqrt(s.g * s.depth), Range::positive(), "m/s");
   if (p.has("particles") && p.has("spacing"))
     p.fail("spacing", "either 'particles' or 'spacing', not both");

@@ -36,7 +36,9 @@ struct SphSettings {
   bool xsph = false;
   Real xsph_eps = 0.5;
   bool tensile_correction = false;
-  Real tensile_eps = 0.2;
+  std::string tensile_form = "monaghan";     ///< monaghan | simplified (TensileCorrection.hpp)
+  Real tensile_eps = 0.2;                    ///< eps_t of Monaghan's form
+  Real tensile_zeta = 0.01;                  ///< zeta of the simplified form
   Real courant = 0.2;                        ///< C_f
   Real sound_speed = 0.0;                    ///< m/s; 0: 20 sqrt(g depth)
 

@@ -78,6 +78,7 @@ SphSystem::SphSystem(const SphSettings& s)
   pair_.xsph = s.xsph;
   pair_.xsph_eps = s.xsph_eps;
   pair_.tensile = s.tensile_correction;
+  pair_.tensile_form = tensile_form_from_name(s.tensile_form);
   pair_.delta = density_->diffusion_delta();
   pair_.threads = std::max(1, s.threads);
 
@@ -121,7 +122,9 @@ void SphSystem::evaluate(Real t) {
     src_.push(fluid_.y[i], fluid_.z[i], fluid_.vy[i], fluid_.vz[i], fluid_.rho[i], p_[i], fluid_.mass,
               SourceKind::Fluid, static_cast<std::uint32_t>(i));
   walls_->add_sources(fluid_, p_, frame_, eos_, src_);
-  src_.finalize(set_.tensile_correction ? set_.tensile_eps : 0.0);
+  src_.finalize(pair_.tensile_form, !set_.tensile_correction ? 0.0
+                                    : pair_.tensile_form == TensileForm::Monaghan ? set_.tensile_eps
+                                                                                   : set_.tensile_zeta);
   cells_.build(src_.y.data(), src_.z.data(), src_.size());
   sorted_.gather(src_, cells_.order());
 

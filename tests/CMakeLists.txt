@@ -34,6 +34,7 @@ set(sph_tests
   sph/test_sph_scenes.cpp
   sph/test_sph_snapshots.cpp
   sph/test_sph_walls.cpp
+  sph/test_sph_tensile.cpp
 )
 
 add_executable(slosh_tests test_main.cpp ${ship_tests} ${multimodal_tests} ${sph_tests})

@@ -24,6 +24,7 @@ tank:
     alpha: 0.01
     xsph: true
     tensile_correction: true
+    tensile_form: simplified  # the study's form (zeta = 0.01); Monaghan's eps_t = 0.2 blows up gentle sloshing (docs/sph.md)
     integrator: predictor-corrector
     courant: 0.15
     moment_method: kinematic

@@ -50,5 +50,8 @@ TEST_CASE("SPH scene errors name the key and what was expected", "[sph][scene]")
   CHECK_THROWS_WITH(read("viscosity: cleary, alpha: 0.02"), Catch::Contains("tank.sph.alpha"));
   CHECK_THROWS_WITH(read("particles: 100, spacing: 0.01"), Catch::Contains("tank.sph.spacing"));
   CHECK_THROWS_WITH(read("h_over_dx: 3"), Catch::Contains("tank.sph.h_over_dx"));
+  CHECK_THROWS_WITH(read("tensile_correction: true, tensile_zeta: 0.01"), Catch::Contains("tank.sph.tensile_zeta"));
+  CHECK_THROWS_WITH(read("tensile_correction: true, tensile_form: weak"), Catch::Contains("tank.sph.tensile_form"));
   CHECK_NOTHROW(read("kernel: cubic, walls: dynamic, boundary_layers: 2, integrator: rk4"));
+  CHECK_NOTHROW(read("tensile_correction: true, tensile_form: simplified, tensile_zeta: 0.02"));
 }

@@ -1,0 +1,50 @@
+#pragma once
+// Tensile-instability correction (sph.md "Tensile-instability correction"):
+// a repulsive term R_ab added to the pressure term of a pair,
+//   R_ab = [P_a < 0 or P_b < 0] (T_a + T_b) phi(f_ab),   f_ab = W_ab / W(dx),
+// in one of two forms, chosen by name (scene key sph.tensile_form):
+//   monaghan   (Monaghan 2000): T = eps_t |P| / rho^2 where P < 0, else 0; phi = f^4;
+//   simplified (the reference study's): T = zeta |P| / rho^2 for every P; phi = 1.
+// For Monaghan's form the gate is implied (T = 0 for P >= 0).
+//
+// Why two: in tension the pressure term of a pair is -(|P_a|/rho_a^2 + ...) (attractive);
+// Monaghan's term adds eps_t f^4 times as much repulsion, and f^4 reaches
+// (W(0)/W(dx))^4 = 25 for the cubic kernel at h/dx = 1.3, so for pairs closer
+// than about 0.7 dx it reverses the sign of the force (eps_t f^4 > 1). With the
+// density from the continuity equation a region of negative pressure then
+// expands, its density falls and its pressure drops further: a runaway that
+// blows up gentle sloshing (docs/sph.md). The simplified form never exceeds
+// zeta (< 1) times the pressure term, so it cannot reverse it.
+
+#include "solver/Types.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace slosh::sph {
+
+enum class TensileForm { Monaghan, Simplified };
+
+inline std::vector<std::string> tensile_form_names() { return {"monaghan", "simplified"}; }
+inline TensileForm tensile_form_from_name(const std::string& name) {
+  if (name == "monaghan") return TensileForm::Monaghan;
+  if (name == "simplified") return TensileForm::Simplified;
+  throw std::invalid_argument("unknown SPH tensile correction form '" + name + "'");
+}
+
+/// T of one particle from its pressure p (Pa) and 1/rho^2.
+inline Real tensile_particle_term(TensileForm form, Real coefficient, Real p, Real inv_rho2) {
+  if (form == TensileForm::Simplified) return coefficient * std::abs(p) * inv_rho2;
+  return p < 0.0 ? -coefficient * p * inv_rho2 : 0.0;
+}
+
+/// R_ab from the particle terms, the signs of the pressures (P/rho^2 of a and b) and f = W_ab / W(dx).
+inline Real tensile_pair_term(TensileForm form, Real ta, Real tb, Real por_a, Real por_b, Real f) {
+  if (form == TensileForm::Simplified) return (por_a < 0.0 || por_b < 0.0) ? ta + tb : 0.0;
+  const Real f2 = f * f;
+  return (ta + tb) * f2 * f2;
+}
+
+}  // namespace slosh::sph
