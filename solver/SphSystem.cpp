@@ -182,6 +182,7 @@ LiquidMeasures SphSystem::measure() const {
   LiquidMeasures m;
   const Real mass = fluid_.mass;
   Real mf = 0, hr = 0, inert = 0, sy = 0, sz = 0, ke = 0, v2max = 0;
+  std::size_t inside = 0;
   for (std::size_t i = 0; i < fluid_.size(); ++i) {  // serial sums in index order: deterministic
     const Real y = fluid_.y[i], z = fluid_.z[i], vy = fluid_.vy[i], vz = fluid_.vz[i];
     mf += y * rates_.fz[i] - z * rates_.fy[i];
@@ -192,6 +193,7 @@ LiquidMeasures SphSystem::measure() const {
     const Real v2 = vy * vy + vz * vz;
     ke += v2;
     v2max = std::max(v2max, v2);
+    inside += geo_.inside(y, z);
   }
   const Real n = static_cast<Real>(fluid_.size());
   m.moment_force = -mass * mf;
@@ -202,6 +204,7 @@ LiquidMeasures SphSystem::measure() const {
   m.centre_z = sz / n;
   m.kinetic_energy = 0.5 * mass * ke;
   m.max_speed = std::sqrt(v2max);
+  m.mass = mass * static_cast<Real>(inside);
   return m;
 }
 

@@ -30,6 +30,7 @@ struct LiquidMeasures {
   Real centre_y = 0, centre_z = 0;  ///< m, centre of mass in the tank frame
   Real kinetic_energy = 0;    ///< J/m, relative to the tank
   Real max_speed = 0;         ///< m/s, relative to the tank
+  Real mass = 0;              ///< kg/m, of the particles inside the tank (conservation check)
 };
 
 class SphSystem {

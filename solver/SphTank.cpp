@@ -118,7 +118,7 @@ std::vector<slosh::Channel> SphTank::channels() const {
   std::vector<slosh::Channel> c = {{"sph_moment_force", "N m"},  {"sph_moment_kinematic", "N m"},
                                    {"sph_liquid_centre_y", "m"}, {"sph_liquid_centre_z", "m"},
                                    {"sph_kinetic_energy", "J"},  {"sph_max_speed", "m/s"},
-                                   {"sph_steps", "1"}};
+                                   {"sph_steps", "1"},           {"sph_liquid_mass", "kg"}};
   for (const PressureSensor& p : set_.sensors) {
     const std::string n = std::string("sph_p_") + wall_name(p.wall) + "_" + num(p.at);
     c.push_back({n, "Pa"});
@@ -181,7 +181,8 @@ void SphTank::sample(const slosh::RollMotion&, const double*, const double*, con
   v[4] = set_.length * last_.kinetic_energy;
   v[5] = last_.max_speed;
   v[6] = static_cast<double>(sys_.steps());
-  std::size_t j = 7;
+  v[7] = set_.length * last_.mass;
+  std::size_t j = 8;
   for (std::size_t k = 0; k < set_.sensors.size(); ++k) {
     v[j++] = sensor_pressure(k);
     v[j++] = sensor_pressure_interpolated(k);

@@ -35,6 +35,7 @@ set(sph_tests
   sph/test_sph_snapshots.cpp
   sph/test_sph_walls.cpp
   sph/test_sph_tensile.cpp
+  sph/test_sph_coupled.cpp
 )
 
 add_executable(slosh_tests test_main.cpp ${ship_tests} ${multimodal_tests} ${sph_tests})
