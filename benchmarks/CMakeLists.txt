@@ -9,3 +9,8 @@ target_compile_definitions(sph_throughput PRIVATE "SLOSH_BUILD_FLAGS=\"${_flags}
 add_executable(multimodal_bench multimodal_bench.cpp)
 target_link_libraries(multimodal_bench PRIVATE shipdynamics multimodal)
 target_compile_definitions(multimodal_bench PRIVATE SLOSH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Coupled SPH runs: wall time and roll-amplitude error over resolutions and settings (issue 5 section 5).
+add_executable(sph_coupled_bench sph_coupled_bench.cpp)
+target_link_libraries(sph_coupled_bench PRIVATE shipdynamics solver)
+target_compile_definitions(sph_coupled_bench PRIVATE "SLOSH_BUILD_FLAGS=\"${_flags}\"")
