@@ -78,6 +78,7 @@ SphSystem::SphSystem(const SphSettings& s)
   pair_.xsph = s.xsph;
   pair_.xsph_eps = s.xsph_eps;
   pair_.tensile = s.tensile_correction;
+  pair_.tensile_form = tensile_form_from_name(s.tensile_form);
   pair_.delta = density_->diffusion_delta();
   pair_.threads = std::max(1, s.threads);
 
@@ -103,6 +104,7 @@ void SphSystem::start_at(const RollMotion& m) {
 }
 
 void SphSystem::constrain() {
+  keep_inside(geo_, fluid_, pair_.threads);
   walls_->constrain(fluid_);
   walls_->constrain_boundary(eos_);
 }
@@ -120,7 +122,9 @@ void SphSystem::evaluate(Real t) {
     src_.push(fluid_.y[i], fluid_.z[i], fluid_.vy[i], fluid_.vz[i], fluid_.rho[i], p_[i], fluid_.mass,
               SourceKind::Fluid, static_cast<std::uint32_t>(i));
   walls_->add_sources(fluid_, p_, frame_, eos_, src_);
-  src_.finalize(set_.tensile_correction ? set_.tensile_eps : 0.0);
+  src_.finalize(pair_.tensile_form, !set_.tensile_correction ? 0.0
+                                    : pair_.tensile_form == TensileForm::Monaghan ? set_.tensile_eps
+                                                                                   : set_.tensile_zeta);
   cells_.build(src_.y.data(), src_.z.data(), src_.size());
   sorted_.gather(src_, cells_.order());
 
@@ -178,6 +182,7 @@ LiquidMeasures SphSystem::measure() const {
   LiquidMeasures m;
   const Real mass = fluid_.mass;
   Real mf = 0, hr = 0, inert = 0, sy = 0, sz = 0, ke = 0, v2max = 0;
+  std::size_t inside = 0;
   for (std::size_t i = 0; i < fluid_.size(); ++i) {  // serial sums in index order: deterministic
     const Real y = fluid_.y[i], z = fluid_.z[i], vy = fluid_.vy[i], vz = fluid_.vz[i];
     mf += y * rates_.fz[i] - z * rates_.fy[i];
@@ -188,6 +193,7 @@ LiquidMeasures SphSystem::measure() const {
     const Real v2 = vy * vy + vz * vz;
     ke += v2;
     v2max = std::max(v2max, v2);
+    inside += geo_.inside(y, z);
   }
   const Real n = static_cast<Real>(fluid_.size());
   m.moment_force = -mass * mf;
@@ -198,6 +204,7 @@ LiquidMeasures SphSystem::measure() const {
   m.centre_z = sz / n;
   m.kinetic_energy = 0.5 * mass * ke;
   m.max_speed = std::sqrt(v2max);
+  m.mass = mass * static_cast<Real>(inside);
   return m;
 }
 

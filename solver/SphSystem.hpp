@@ -30,6 +30,7 @@ struct LiquidMeasures {
   Real centre_y = 0, centre_z = 0;  ///< m, centre of mass in the tank frame
   Real kinetic_energy = 0;    ///< J/m, relative to the tank
   Real max_speed = 0;         ///< m/s, relative to the tank
+  Real mass = 0;              ///< kg/m, of the particles inside the tank (conservation check)
 };
 
 class SphSystem {
@@ -86,7 +87,7 @@ class SphSystem {
   // Used by the integrators and the density treatments:
   /// Rates of the current state at time t (frame from the motion interval).
   void evaluate(Real t);
-  /// The walls' kinematic conditions after a state update.
+  /// The walls' kinematic conditions after a state update: impermeability (keep_inside), then the wall treatment's own.
   void constrain();
   /// Courant time step from the last evaluation (sph.md), also bounded by the force criterion.
   Real stable_dt() const;

@@ -33,6 +33,8 @@ set(sph_tests
   sph/test_sph_robustness.cpp
   sph/test_sph_scenes.cpp
   sph/test_sph_snapshots.cpp
+  sph/test_sph_walls.cpp
+  sph/test_sph_tensile.cpp
   sph/test_sph_coupled.cpp
 )
 
