@@ -14,7 +14,7 @@ void save(const SphSystem& s, StateCopy& c) {
   c.vy = f.vy;
   c.vz = f.vz;
   c.rho = f.rho;
-  if (const ParticleArrays* b = const_cast<SphSystem&>(s).boundary()) c.brho = b->rho;
+  if (const ParticleArrays* b = s.boundary()) c.brho = b->rho;
 }
 
 /// Reversible predictor-corrector (Monaghan 1989; sph.md), two evaluations a step.

@@ -51,6 +51,7 @@ class SphSystem {
   const ParticleRates& rates() const { return rates_; }
   /// Dynamic boundary particles (density integrated), or nullptr.
   ParticleArrays* boundary() { return walls_->boundary(); }
+  const ParticleArrays* boundary() const { return walls_->boundary(); }
   BoundaryRates& boundary_rates() { return brates_; }
   const std::vector<Real>& pressure() const { return p_; }
 

@@ -132,24 +132,17 @@ void RepulsiveBoundaryParticles::add_wall_forces(const ParticleArrays& fl, Parti
   for (long i = 0; i < n; ++i) {
     const Real y = fl.y[i], z = fl.z[i];
     const Real sy = y - geo_.y_left, sz = z - geo_.z_bottom;
+    // (BF(r/h) / r) P(r_par) from one wall at normal distance d, zero beyond reach.
+    auto push = [&](Real d, Real along, Real dp, int rows) {
+      if (!(d < reach)) return Real(0);
+      const Real r = std::max(d, rmin);
+      return f_ * repulsion_profile(r / h_) / r * tangential_weight(along, dp, rows);
+    };
     Real ay = 0, az = 0;
-    const Real d_left = sy, d_right = geo_.y_right - y, d_bottom = sz, d_roof = geo_.z_roof - z;
-    if (d_left < reach) {
-      const Real r = std::max(d_left, rmin);
-      ay += f_ * repulsion_profile(r / h_) / r * tangential_weight(sz, dp_z_, n_z_);
-    }
-    if (d_right < reach) {
-      const Real r = std::max(d_right, rmin);
-      ay -= f_ * repulsion_profile(r / h_) / r * tangential_weight(sz, dp_z_, n_z_);
-    }
-    if (d_bottom < reach) {
-      const Real r = std::max(d_bottom, rmin);
-      az += f_ * repulsion_profile(r / h_) / r * tangential_weight(sy, dp_y_, n_y_);
-    }
-    if (d_roof < reach) {
-      const Real r = std::max(d_roof, rmin);
-      az -= f_ * repulsion_profile(r / h_) / r * tangential_weight(sy, dp_y_, n_y_);
-    }
+    ay += push(sy, sz, dp_z_, n_z_);                 // left wall, normal +y
+    ay -= push(geo_.y_right - y, sz, dp_z_, n_z_);   // right wall, normal -y
+    az += push(sz, sy, dp_y_, n_y_);                 // bottom, normal +z
+    az -= push(geo_.z_roof - z, sy, dp_y_, n_y_);    // roof, normal -z
     rates.fy[i] += ay;
     rates.fz[i] += az;
   }

@@ -28,6 +28,7 @@ class Walls {
   virtual void constrain(ParticleArrays& /*fluid*/) const {}
   /// Particles with their own density equation (dynamic boundary particles), or nullptr.
   virtual ParticleArrays* boundary() { return nullptr; }
+  const ParticleArrays* boundary() const { return const_cast<Walls*>(this)->boundary(); }
   /// Keeps the boundary particles' density in range after an update.
   virtual void constrain_boundary(const TaitEquation& /*eos*/) {}
 };
