@@ -3,9 +3,7 @@
 #include "shipdynamics/RollEquation.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <mutex>
-#include <sstream>
 
 namespace slosh {
 

@@ -7,11 +7,20 @@
 
 #include "shipdynamics/RollEquation.hpp"
 
+#include <cstdlib>
+#include <stdexcept>
 #include <string>
 
 namespace slosh::test {
 
 inline std::string data(const std::string& rel) { return std::string(SLOSH_SOURCE_DIR) + "/data/" + rel; }
+
+/// A fresh folder /tmp/slosh-NAME-XXXXXX for a test's files.
+inline std::string temp_dir(const std::string& name) {
+  std::string pattern = "/tmp/slosh-" + name + "-XXXXXX";
+  if (!mkdtemp(pattern.data())) throw std::runtime_error("cannot create " + pattern);
+  return pattern;
+}
 
 /// One coupled run from rest at phi0 (rad) with the given solver settings,
 /// sampled every dt seconds.

@@ -73,9 +73,7 @@ TEST_CASE("MissingFilesAreRefusedNamingTheFile", "[scene][bad-input]") {
 }
 
 TEST_CASE("BadShipAndTableFilesAreRefusedNamingTheirKeys", "[scene][bad-input]") {
-  char dir[] = "/tmp/slosh-bad-XXXXXX";
-  REQUIRE(mkdtemp(dir));
-  const std::string d = dir;
+  const std::string d = test::temp_dir("bad");
   std::ofstream(d + "/table.csv") << "omega,A44,B44,alpha0\n4.0,0.3,0.1,0.5\n5.0,zero,0.1,0.5\n6.0,0.3,0.1,0.5\n";
   std::ofstream(d + "/ship.yaml") << "name: x\nlength: 2\nbreadth: 0.3\ndepth: 0.14\ndraft: 0.2\nKG: 0.07\n"
                                      "GM: 0.1\nroll_inertia: 1\nquadratic_damping: 0\ngz: {model: wall_sided}\n"
@@ -89,9 +87,7 @@ TEST_CASE("BadShipAndTableFilesAreRefusedNamingTheirKeys", "[scene][bad-input]")
 }
 
 TEST_CASE("CommandExitsNonZeroAndWritesNoResultOnBadInput", "[scene][bad-input][cli]") {
-  char dir[] = "/tmp/slosh-cli-XXXXXX";
-  REQUIRE(mkdtemp(dir));
-  const std::string d = dir;
+  const std::string d = test::temp_dir("cli");
   std::ofstream(d + "/scene.yaml") << scene_with("sweep:\n  omega: [5.0, 6.0]\n  periodss: 3\n");
   const std::string cmd = std::string(SLOSH_EXE) + " sweep " + d + "/scene.yaml --out " + d + "/out 2>" + d + "/err";
   const int status = std::system(cmd.c_str());

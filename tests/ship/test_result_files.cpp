@@ -29,9 +29,7 @@ std::string string_attribute(hid_t obj, const char* name) {
 }  // namespace
 
 TEST_CASE("RunWritesHistoriesWithUnitsAndTheResolvedScene", "[cli][output]") {
-  char dir[] = "/tmp/slosh-out-XXXXXX";
-  REQUIRE(mkdtemp(dir));
-  const std::string d = dir;
+  const std::string d = slosh::test::temp_dir("out");
   const std::string cmd = std::string(SLOSH_EXE) + " run " + slosh::test::data("scenes/barge_ballast.yaml") +
                           " --omega 6.14 --out " + d + " >/dev/null 2>&1";
   const int status = std::system(cmd.c_str());

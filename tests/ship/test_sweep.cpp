@@ -48,9 +48,7 @@ TEST_CASE("ResponseThatBecomesPeriodicStopsEarlyAtTheSameAmplitude", "[sweep][ea
 
 TEST_CASE("BeatingResponseDoesNotStopEarlyAndSaysSo", "[sweep][early-stop]") {
   // No damping at all: the free roll never decays, the response beats for ever.
-  char dir[] = "/tmp/slosh-beat-XXXXXX";
-  REQUIRE(mkdtemp(dir));
-  const std::string d = dir;
+  const std::string d = test::temp_dir("beat");
   std::ofstream(d + "/table.csv") << "omega,A44,B44,alpha0\n4.0,0.37,0,0.5\n6.0,0.37,0,0.5\n9.0,0.37,0,0.5\n";
   std::ofstream(d + "/ship.yaml") << "name: undamped\nlength: 2\nbreadth: 0.333\ndepth: 0.14\ndraft: 0.07\nKG: 0.07\n"
                                      "GM: 0.097\nroll_inertia: 0.692\nquadratic_damping: 0\ngz: {model: wall_sided}\n"
