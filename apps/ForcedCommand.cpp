@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -17,7 +18,47 @@ const char* kHelp =
     "over the last forced.analysis_periods periods, M1 = M_a sin(w t - eps).\n"
     "Writes DIR/forced.csv (omega, moment_amplitude [N m], phase_lag_deg in\n"
     "(-180, 180], moment_in_phase = M_a cos eps, moment_quadrature = M_a sin eps\n"
-    "(> 0: the liquid damps the motion), periodic, ...) and DIR/forced.h5.\n";
+    "(> 0: the liquid damps the motion), periodic, ...) and DIR/forced.h5.\n"
+    "Channels that the tank aggregates over its own steps (SPH wall-pressure\n"
+    "sensors: <ch> = tank_sph_p_<wall>_<at>_peak and ..._impulse) get per-cycle\n"
+    "statistics over every whole period from forced.statistics_from_period\n"
+    "(default: the first after the ramp): columns <ch>_cycles, <ch>_mean and\n"
+    "<ch>_std (sample std, n - 1) dimensionless (peak / P0, impulse / (P0 T),\n"
+    "P0 = rho g d), <ch>_mean_<unit> dimensional, and for an impulse\n"
+    "<ch>_wet_cycles (cycles in which the sensor was wetted).\n";
+
+// A unit as a column-name suffix: "Pa s" -> "Pa_s".
+std::string unit_suffix(const std::string& unit) {
+  std::string u;
+  for (char c : unit) u += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return u;
+}
+
+// Per-cycle statistics columns of one aggregated channel (ForcedRoll.hpp).
+std::vector<std::string> statistics_header(const Channel& c) {
+  std::vector<std::string> h = {c.name + "_cycles"};
+  if (c.kind == ChannelKind::IntegralSinceSample) h.push_back(c.name + "_wet_cycles");
+  for (const char* s : {"_mean", "_std"}) h.push_back(c.name + s);
+  h.push_back(c.name + "_mean_" + unit_suffix(c.unit));
+  return h;
+}
+
+std::vector<std::string> statistics_row(const Channel& c, const CycleStatistics* st) {
+  if (!st) return std::vector<std::string>(statistics_header(c).size(), num(std::nan("")));
+  const MeanStd& m = c.reference > 0 ? st->dimensionless_stats : st->dimensional_stats;
+  std::vector<std::string> r = {std::to_string(st->per_cycle.size())};
+  if (c.kind == ChannelKind::IntegralSinceSample) r.push_back(std::to_string(st->wetted_cycles));
+  r.push_back(num(m.mean));
+  r.push_back(num(m.std));
+  r.push_back(num(st->dimensional_stats.mean));
+  return r;
+}
+
+const CycleStatistics* find_statistics(const ForcedRollResult& r, const std::string& name) {
+  for (const CycleStatistics& s : r.cycle_stats)
+    if (s.channel.name == name) return &s;
+  return nullptr;
+}
 }
 
 int cmd_forced(const Args& a) {
@@ -35,6 +76,9 @@ int cmd_forced(const Args& a) {
     if (!(fs.amplitude > 0)) throw UsageError("no amplitude: give --amplitude-deg A or forced.amplitude_deg");
     if (fs.periods < fs.ramp_periods + fs.analysis_periods)
       throw UsageError("--periods must cover the ramp and the analysed periods");
+    if (fs.statistics_from_period >= fs.periods)
+      throw UsageError("--periods must exceed forced.statistics_from_period (" +
+                       std::to_string(fs.statistics_from_period) + ")");
     const std::vector<double> omegas = a.numbers("omega").value_or(sc.forced_omegas);
     if (omegas.empty()) throw UsageError("no frequencies: give --omega W1,... or forced.omega");
 
@@ -64,6 +108,19 @@ int cmd_forced(const Args& a) {
                num(fs.amplitude * 180 / M_PI), r.failure.empty() ? "0" : "1", std::to_string(r.stats.steps), std::to_string(r.stats.rhs_evals),
                num(walls.back())});
     }
+    // Per-cycle statistics columns, one block per aggregated channel (the
+    // same tank, so the same channels, at every frequency; NaN after a failure).
+    std::vector<Channel> aggregated;
+    for (const Channel& c : results.front().history.channels)
+      if (c.kind != ChannelKind::Instant) aggregated.push_back(c);
+    for (const Channel& c : aggregated) {
+      const auto h = statistics_header(c);
+      csv.header.insert(csv.header.end(), h.begin(), h.end());
+      for (std::size_t i = 0; i < results.size(); ++i) {
+        const auto v = statistics_row(c, find_statistics(results[i], c.name));
+        csv.rows[i].insert(csv.rows[i].end(), v.begin(), v.end());
+      }
+    }
     const std::string dir = a.out_dir();
     make_directory(dir);
     AtomicFile h5(dir + "/forced.h5");
@@ -88,6 +145,25 @@ int cmd_forced(const Args& a) {
         w.attribute(g, "failure", r.failure);
         w.stats(g, r.stats);
         w.dataset(g, "per_period_moment_amplitude", r.per_period_amplitude, "N m");
+        if (!r.cycle_stats.empty()) {
+          // Per-cycle peaks and impulses, dimensional and dimensionless.
+          const hid_t cs = w.group(g, "cycle_statistics");
+          w.attribute(cs, "first_period", static_cast<long>(r.first_statistics_period));
+          w.attribute(cs, "period", 2.0 * M_PI / r.omega);
+          for (const CycleStatistics& st : r.cycle_stats) {
+            const Channel& c = st.channel;
+            w.dataset(cs, c.name, st.per_cycle, c.unit);
+            if (c.reference > 0) {
+              w.dataset(cs, c.name + "_dimensionless", st.dimensionless, "1");
+              w.attribute(cs, c.name + "_reference", c.reference);
+            }
+            if (c.kind == ChannelKind::IntegralSinceSample) {
+              w.attribute(cs, c.name + "_threshold", c.threshold);
+              if (c.reference > 0) w.attribute(cs, c.name + "_threshold_fraction", c.threshold / c.reference);
+              w.attribute(cs, c.name + "_wet_cycles", static_cast<long>(st.wetted_cycles));
+            }
+          }
+        }
         w.history(g, r.history);
       }
       w.close();

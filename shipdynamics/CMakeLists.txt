@@ -2,6 +2,7 @@
 # time integration, and the tank-moment interface every tank implements.
 add_library(shipdynamics
   CoupledRoll.cpp
+  CycleStatistics.cpp
   ForcedRoll.cpp
   GzCurve.cpp
   HydroTable.cpp

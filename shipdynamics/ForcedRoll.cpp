@@ -38,14 +38,14 @@ FirstHarmonic first_harmonic(const std::vector<double>& t, const std::vector<dou
 
 ForcedRollResult run_forced_roll(TankModel& tank, const ForcedRollSettings& s) {
   if (!(s.omega > 0) || s.periods < 1 || s.analysis_periods < 1 || s.analysis_periods > s.periods ||
-      s.samples_per_period < 8)
+      s.samples_per_period < 8 || s.statistics_from_period < -1 || s.statistics_from_period >= s.periods)
     throw std::invalid_argument("run_forced_roll: inconsistent settings");
   ForcedRollResult r;
   r.omega = s.omega;
   const int n = tank.dof();
   std::vector<Channel> ch = {{"t", "s"}, {"theta", "rad"}, {"theta_dot", "rad/s"}, {"theta_ddot", "rad/s^2"},
                              {"moment", "N m"}};
-  for (const Channel& c : tank.channels()) ch.push_back({"tank_" + c.name, c.unit});
+  for (const Channel& c : tank.channels()) ch.push_back({"tank_" + c.name, c.unit, c.kind, c.reference, c.threshold});
   r.history.declare(ch);
 
   const double T = 2.0 * M_PI / s.omega;
@@ -126,6 +126,14 @@ ForcedRollResult run_forced_roll(TankModel& tank, const ForcedRollSettings& s) {
     r.per_period_amplitude.push_back(first_harmonic(t, M, s.omega, t_end - j * T, t_end - (j - 1) * T).amplitude);
   const auto [lo, hi] = std::minmax_element(r.per_period_amplitude.begin(), r.per_period_amplitude.end());
   r.periodic = *hi > 0 ? (*hi - *lo) / *hi <= s.periodic_tolerance : true;
+  // Per-cycle peaks and integrals of the aggregated channels.
+  r.first_statistics_period = s.statistics_from_period >= 0 ? s.statistics_from_period : std::min(s.ramp_periods, s.periods - 1);
+  for (std::size_t c = 0; c < r.history.channels.size(); ++c) {
+    const Channel& ch_c = r.history.channels[c];
+    if (ch_c.kind == ChannelKind::Instant) continue;
+    r.cycle_stats.push_back(cycle_statistics(ch_c, t, r.history.columns[c], r.first_statistics_period * T, T,
+                                             s.periods - r.first_statistics_period));
+  }
   r.warnings = tank.warnings();
   return r;
 }

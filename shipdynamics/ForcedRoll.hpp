@@ -9,9 +9,12 @@
 // The projections use the rectangle rule on whole periods sampled uniformly,
 // exact for every harmonic below half the sampling rate.
 // An ODE tank is integrated with SUNDIALS (mass q'' = force - coupling theta'');
-// a sub-stepped tank is advanced from sample to sample.
+// a sub-stepped tank is advanced from sample to sample. Channels that a tank
+// aggregates over its own steps (ChannelKind) get per-cycle statistics over
+// whole periods; the samples t = i T/n contain every period boundary.
 
 #include "shipdynamics/CoupledRoll.hpp"
+#include "shipdynamics/CycleStatistics.hpp"
 #include "shipdynamics/OdeSolver.hpp"
 #include "shipdynamics/Ramp.hpp"
 #include "shipdynamics/TankModel.hpp"
@@ -27,6 +30,10 @@ struct ForcedRollSettings {
   int periods = 12;             ///< simulated excitation periods
   int ramp_periods = 0;         ///< sin^2 ramp length in periods (0 = impulsive start)
   int analysis_periods = 3;     ///< last whole periods analysed
+  /// First period (0-based) of the per-cycle statistics of aggregated
+  /// channels (sensor peaks and impulses); every whole period from it to the
+  /// end is a cycle. -1: the first period after the ramp.
+  int statistics_from_period = -1;
   int samples_per_period = 128;
   double periodic_tolerance = 0.005;  ///< relative, per-period first-harmonic amplitudes
   SolverSettings solver;
@@ -51,6 +58,11 @@ struct ForcedRollResult {
   std::vector<double> per_period_amplitude;  ///< N m, M_a of each analysed period
   bool periodic = false;
   History history;  ///< t, theta, theta_dot, theta_ddot, moment, tank channels
+  /// One entry per MaxSinceSample / IntegralSinceSample channel of the history
+  /// (in channel order), over the periods statistics_from_period .. periods-1;
+  /// empty after a failure.
+  std::vector<CycleStatistics> cycle_stats;
+  int first_statistics_period = 0;  ///< the period the statistics start at
   SolverStats stats;
   std::vector<std::string> warnings;
   std::string failure;  ///< empty, or why the run ended early (history kept up to there)

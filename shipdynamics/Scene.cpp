@@ -117,6 +117,7 @@ RollScene parse(SceneSection& root, const TankRegistry& tanks) {
     fs.ramp_periods = f.integer("ramp_periods", 0, Range::between(0, fs.periods - 1));
     fs.analysis_periods = f.integer("analysis_periods", std::min(3, fs.periods - fs.ramp_periods),
                                     Range::between(1, fs.periods - fs.ramp_periods));
+    fs.statistics_from_period = f.integer("statistics_from_period", fs.ramp_periods, Range::between(0, fs.periods - 1));
     fs.samples_per_period = f.integer("samples_per_period", 128, Range::between(8, 100000));
     fs.periodic_tolerance = f.number("periodic_tolerance", 0.005, Range{0.0, 1.0, true, false}, "relative");
     fs.solver = sc.solver;

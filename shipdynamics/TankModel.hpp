@@ -81,11 +81,31 @@ struct ShipSite {
   double deck_z = 0.0;    ///< m, height of the deck above the roll axis (ship only)
 };
 
+/// How a channel's sampled value relates to time (docs/tank-interface.md).
+/// A tank that samples a fast quantity (an impact pressure lasting
+/// milliseconds) only at the output samples would miss it; such a tank
+/// aggregates it over its own internal steps instead and says so here, so that
+/// the forced mode can form per-cycle statistics without knowing the tank.
+enum class ChannelKind {
+  Instant,              ///< the value at the sample time
+  MaxSinceSample,       ///< the largest value over (previous sample, this sample]
+  IntegralSinceSample,  ///< the time integral over (previous sample, this sample], unit already includes the s
+};
+
 /// One output channel of a tank, declared once with its unit (carried into
 /// the HDF5 attributes and the CSV header).
 struct Channel {
   std::string name;
   std::string unit;
+  ChannelKind kind = ChannelKind::Instant;
+  /// Scale of the underlying instantaneous quantity (its unit: `unit`, or
+  /// `unit`/s for an IntegralSinceSample channel) for dimensionless forms,
+  /// e.g. P0 = rho g d for a wall pressure; 0: no natural scale.
+  double reference = 0.0;
+  /// IntegralSinceSample: the integrand was counted only where the
+  /// instantaneous quantity exceeded this value (same unit as `reference`),
+  /// e.g. the wetted part of a pressure signal; 0 for other channels.
+  double threshold = 0.0;
 };
 
 /// Thrown by a tank whose state left the range where its model is valid

@@ -77,6 +77,9 @@ sph::SphTankSettings read_sph_tank_settings(SceneSection& tank, const ShipSite& 
     if (!(ds > 0)) p.fail("sensor_length", "a sensor length > 0 m when sensors are given");
     if (s.walls == "repulsive")
       p.fail("walls", "ghost or dynamic walls for pressure sensors (the wall-force method needs wall particles)");
+    // Wetted part of a sensor's signal: p above this fraction of P0 = rho g d
+    // (forced-tanks.md, "Wall-pressure statistics": about 2 %).
+    out.sensor_wet_threshold = p.number("sensor_wet_threshold", 0.02, Range{0.0, 1.0, true, true}, "P0");
   }
   if (p.has("snapshots")) {
     SceneSection snap = p.section("snapshots");

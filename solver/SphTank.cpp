@@ -41,6 +41,10 @@ SphTank::SphTank(const SphTankSettings& s) : set_(s), sys_(s.sph) {
   moment_force_ = set_.length * m.moment_force;
   moment_kinematic_ = set_.length * m.weight_moment;
   inertia_ = set_.length * m.inertia;
+  for (std::size_t k = 0; k < set_.sensors.size(); ++k) {
+    sensor_stats_.emplace_back(set_.sensor_wet_threshold * reference_pressure());
+    sensor_stats_.back().start(sensor_pressure(k));
+  }
   if (!set_.snapshot_base.empty()) {
     snapshots_ = std::make_unique<ParticleSnapshots>(set_.snapshot_base);
     snapshots_->write(sys_);
@@ -66,14 +70,22 @@ void SphTank::do_advance(const slosh::RollMotion& a, const slosh::RollMotion& b)
     last_h_ = sys_.measure().angular_momentum;
     started_ = true;
   }
+  if (sampled_) {
+    for (SensorAccumulator& acc : sensor_stats_) acc.begin_interval();
+    sampled_ = false;
+  }
   sys_.set_motion(a, b);
   ht_.clear();
   hv_.clear();
   ht_.push_back(a.t);
   hv_.push_back(last_h_);
-  sys_.advance_to(b.t, [this](const SphSystem& s) {
+  double t_prev = sys_.time();
+  sys_.advance_to(b.t, [this, &t_prev](const SphSystem& s) {
     ht_.push_back(s.time());
     hv_.push_back(s.measure().angular_momentum);
+    // Sensor peaks and impulses at every step (impacts last milliseconds).
+    for (std::size_t k = 0; k < sensor_stats_.size(); ++k) sensor_stats_[k].step(s.time() - t_prev, sensor_pressure(k));
+    t_prev = s.time();
   });
   measure_end(b, fitted_slope_at_end(ht_, hv_));
   if (snapshots_ && b.t >= next_snapshot_ - 1e-12) {
@@ -119,10 +131,13 @@ std::vector<slosh::Channel> SphTank::channels() const {
                                    {"sph_liquid_centre_y", "m"}, {"sph_liquid_centre_z", "m"},
                                    {"sph_kinetic_energy", "J"},  {"sph_max_speed", "m/s"},
                                    {"sph_steps", "1"},           {"sph_liquid_mass", "kg"}};
+  const double p0 = reference_pressure(), wet = set_.sensor_wet_threshold * p0;
   for (const PressureSensor& p : set_.sensors) {
     const std::string n = std::string("sph_p_") + wall_name(p.wall) + "_" + num(p.at);
-    c.push_back({n, "Pa"});
-    c.push_back({n + "_shepard", "Pa"});
+    c.push_back({n, "Pa", slosh::ChannelKind::Instant, p0});
+    c.push_back({n + "_shepard", "Pa", slosh::ChannelKind::Instant, p0});
+    c.push_back({n + "_peak", "Pa", slosh::ChannelKind::MaxSinceSample, p0});
+    c.push_back({n + "_impulse", "Pa s", slosh::ChannelKind::IntegralSinceSample, p0, wet});
   }
   for (Real y : set_.probes_y) c.push_back({"sph_elevation_y" + num(y), "m"});
   return c;
@@ -184,9 +199,13 @@ void SphTank::sample(const slosh::RollMotion&, const double*, const double*, con
   v[7] = set_.length * last_.mass;
   std::size_t j = 8;
   for (std::size_t k = 0; k < set_.sensors.size(); ++k) {
-    v[j++] = sensor_pressure(k);
+    const double p = sensor_pressure(k);
+    v[j++] = p;
     v[j++] = sensor_pressure_interpolated(k);
+    v[j++] = sensor_stats_[k].peak(p);
+    v[j++] = sensor_stats_[k].integral();
   }
+  sampled_ = true;
   for (std::size_t k = 0; k < set_.probes_y.size(); ++k) v[j++] = probe_elevation(k);
 }
 

@@ -9,6 +9,7 @@
 
 #include "shipdynamics/TankModel.hpp"
 #include "solver/ParticleSnapshots.hpp"
+#include "solver/SensorAccumulator.hpp"
 #include "solver/SphSystem.hpp"
 
 #include <memory>
@@ -34,6 +35,7 @@ struct PressureSensor {
 struct SphTankSettings {
   SphSettings sph;
   std::vector<PressureSensor> sensors;
+  Real sensor_wet_threshold = 0.02;  ///< fraction of P0 = rho0 g depth above which a sensor counts as wetted
   std::vector<Real> probes_y;     ///< m, free-surface elevation probes at these y
   std::string snapshot_base;      ///< snapshots to <base>.h5 / <base>.xmf; empty: none
   Real snapshot_interval = 0.0;   ///< s, between snapshots (at the first coupling time past each multiple)
@@ -51,9 +53,21 @@ class SphTank final : public slosh::TankModel {
   double natural_frequency() const override;
   void load(const slosh::RollMotion& m, const double* q, const double* q_dot, slosh::TankLoad& out) const override;
   double coupling_interval() const override { return set_.coupling_interval; }
+  /// Per sensor: `sph_p_<wall>_<at>` (wall force, Instant), `..._shepard`
+  /// (Instant), `..._peak` (MaxSinceSample of the wall-force pressure over the
+  /// SPH steps) and `..._impulse` (IntegralSinceSample of its wetted part,
+  /// trapezoid over the SPH steps; SensorAccumulator.hpp), with reference P0.
   std::vector<slosh::Channel> channels() const override;
+  /// Reports the channels; the peak and impulse channels cover the SPH steps
+  /// since the previous sample() call. Their reset happens at the start of
+  /// the next advance (sample() only marks it due), so sample() stays
+  /// observably const and calling it twice without an advance reports the
+  /// same interval twice.
   void sample(const slosh::RollMotion& m, const double* q, const double* q_dot, const double* q_ddot,
               double* values) const override;
+  /// P0 = rho0 g d (Pa), the hydrostatic pressure at the still-water depth:
+  /// the scale of the sensors' dimensionless peaks and impulses.
+  double reference_pressure() const { return set_.sph.rho0 * set_.sph.g * set_.sph.depth; }
 
   const SphSystem& system() const { return sys_; }
   /// Sensor pressure (Pa) at the end of the last advance: the wall-force method,
@@ -83,6 +97,8 @@ class SphTank final : public slosh::TankModel {
   double last_h_ = 0.0;          // H at the end of the last interval (per unit length)
   double moment_force_ = 0.0, moment_kinematic_ = 0.0, inertia_ = 0.0, phi_ddot_ = 0.0;
   LiquidMeasures last_;
+  std::vector<SensorAccumulator> sensor_stats_;  // one per sensor: peak and wetted integral since the last sample
+  mutable bool sampled_ = false;                 // sample() was called: begin new intervals at the next advance
   std::unique_ptr<ParticleSnapshots> snapshots_;
   double next_snapshot_ = 0.0;
 };

@@ -36,6 +36,7 @@ set(sph_tests
   sph/test_sph_walls.cpp
   sph/test_sph_tensile.cpp
   sph/test_sph_coupled.cpp
+  sph/test_sph_sensor_statistics.cpp
 )
 
 add_executable(slosh_tests test_main.cpp ${ship_tests} ${multimodal_tests} ${sph_tests})
