@@ -142,7 +142,19 @@ void H5Writer::attribute(hid_t where, const std::string& name, const std::string
 }
 
 void H5Writer::history(hid_t where, const History& h) {
-  for (std::size_t c = 0; c < h.channels.size(); ++c) dataset(where, h.channels[c].name, h.columns[c], h.channels[c].unit);
+  for (std::size_t c = 0; c < h.channels.size(); ++c) {
+    const Channel& ch = h.channels[c];
+    dataset(where, ch.name, h.columns[c], ch.unit);
+    if (ch.kind == ChannelKind::Instant) continue;
+    // Aggregated channels (TankModel.hpp): say over what each value was taken.
+    const hid_t d = H5Dopen2(where, ch.name.c_str(), H5P_DEFAULT);
+    if (d < 0) throw std::runtime_error("HDF5: cannot reopen dataset " + ch.name);
+    attribute(d, "aggregation", std::string(ch.kind == ChannelKind::MaxSinceSample ? "max_since_previous_sample"
+                                                                                     : "integral_since_previous_sample"));
+    if (ch.reference > 0) attribute(d, "reference", ch.reference);
+    if (ch.kind == ChannelKind::IntegralSinceSample) attribute(d, "threshold", ch.threshold);
+    H5Dclose(d);
+  }
 }
 
 void H5Writer::stats(hid_t where, const SolverStats& s) {

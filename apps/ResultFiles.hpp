@@ -57,6 +57,8 @@ class H5Writer {
   void attribute(hid_t where, const std::string& name, double v);
   void attribute(hid_t where, const std::string& name, long v);
   void attribute(hid_t where, const std::string& name, const std::string& v);
+  /// One dataset per channel; an aggregated channel's dataset also carries
+  /// `aggregation`, `reference` and (integrals) `threshold` attributes.
   void history(hid_t where, const History& h);
   void stats(hid_t where, const SolverStats& s);
   void close();

@@ -4,14 +4,21 @@
 // SPH tank rolled by a tiny amplitude (hydrostatic oracle) in the forced mode.
 
 #include "SphTestSupport.hpp"
+#include "ship/TestShips.hpp"
 #include "shipdynamics/CycleStatistics.hpp"
 #include "shipdynamics/ForcedRoll.hpp"
 #include "solver/SensorAccumulator.hpp"
 #include "solver/SphTank.hpp"
 
 #include <catch2/catch.hpp>
+#include <hdf5.h>
+#include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -184,4 +191,87 @@ TEST_CASE("A dry sensor and a sensor below the wet threshold give no impulse and
   }
   CHECK(dry_imp.wetted_cycles == 0);
   CHECK(low_imp.wetted_cycles == 0);
+}
+
+namespace {
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::stringstream ss(line);
+  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  return out;
+}
+
+double read_double(hid_t f, const std::string& path, std::size_t& n) {
+  const hid_t d = H5Dopen2(f, path.c_str(), H5P_DEFAULT);
+  if (d < 0) return std::nan("");
+  const hid_t sp = H5Dget_space(d);
+  hsize_t dims = 0;
+  H5Sget_simple_extent_dims(sp, &dims, nullptr);
+  std::vector<double> v(dims);
+  if (dims > 0) H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Sclose(sp);
+  H5Dclose(d);
+  n = dims;
+  return dims > 0 ? v[0] : std::nan("");
+}
+
+}  // namespace
+
+TEST_CASE("slosh forced writes per-cycle sensor statistics consistent with their dimensional means",
+          "[sph][sensors][cli]") {
+  // Tank B case 1 geometry, coarse (120 particles), the still-water sensor; 3 periods of
+  // T = 2 s, one of ramp: two cycles.
+  const std::string d = slosh::test::temp_dir("sensors");
+  {
+    std::ofstream sc(d + "/scene.yaml");
+    sc << "environment: {density: 1000, gravity: 9.81}\n"
+          "tank: {model: sph, breadth: 0.9, height: 0.508, length: 0.062, depth: 0.093, bottom_z: 0.0,\n"
+          "  sph: {particles: 120, kernel: gaussian, walls: ghost, integrator: rk4, courant: 1.0,\n"
+          "        sound_speed: 15, sensor_length: 0.0075, sensors_left: [0.093, 0.4],\n"
+          "        sensor_wet_threshold: 0.05}}\n"
+          "forced: {amplitude_deg: 4, omega: [3.14159265358979], periods: 3, ramp_periods: 1}\n";
+  }
+  const std::string cmd =
+      std::string(SLOSH_EXE) + " forced " + d + "/scene.yaml --out " + d + "/out >/dev/null 2>" + d + "/err";
+  const int status = std::system(cmd.c_str());
+  REQUIRE(WIFEXITED(status));
+  REQUIRE(WEXITSTATUS(status) == 0);
+  std::ifstream in(d + "/out/forced.csv");
+  std::string head, row;
+  REQUIRE(std::getline(in, head));
+  REQUIRE(std::getline(in, row));
+  const auto h = split_csv(head), v = split_csv(row);
+  REQUIRE(h.size() == v.size());
+  auto col = [&](const std::string& name) {
+    const auto it = std::find(h.begin(), h.end(), name);
+    if (it == h.end()) throw std::runtime_error("forced.csv has no column " + name);
+    return std::stod(v[it - h.begin()]);
+  };
+  const std::vector<std::string> fixed = {"omega", "moment_amplitude", "phase_lag_deg", "moment_in_phase",
+                                          "moment_quadrature", "periodic"};
+  for (std::size_t i = 0; i < fixed.size(); ++i) CHECK(h[i] == fixed[i]);
+  const double P0 = 1000.0 * 9.81 * 0.093, T = 2.0;
+  const std::string s = "tank_sph_p_left_0.093", dry = "tank_sph_p_left_0.4";
+  CHECK(col(s + "_peak_cycles") == 2);
+  CHECK(col(s + "_impulse_cycles") == 2);
+  CHECK(col(s + "_impulse_wet_cycles") == 2);  // the still-water sensor is wetted every cycle
+  CHECK(col(s + "_peak_mean") == Approx(col(s + "_peak_mean_Pa") / P0).epsilon(1e-9));
+  CHECK(col(s + "_impulse_mean") == Approx(col(s + "_impulse_mean_Pa_s") / (P0 * T)).epsilon(1e-9));
+  CHECK(col(s + "_peak_mean") > 0.05);
+  CHECK(col(s + "_impulse_mean") > 0.0);
+  CHECK(col(s + "_peak_std") >= 0.0);
+  CHECK(col(dry + "_impulse_wet_cycles") == 0);
+  CHECK(col(dry + "_impulse_mean") == 0.0);
+  // forced.h5: the per-cycle arrays, dimensionless = dimensional / (P0 T).
+  const hid_t f = H5Fopen((d + "/out/forced.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  REQUIRE(f >= 0);
+  std::size_t n1 = 0, n2 = 0;
+  const double imp0 = read_double(f, "/omega_00/cycle_statistics/" + s + "_impulse", n1);
+  const double imp0_nd = read_double(f, "/omega_00/cycle_statistics/" + s + "_impulse_dimensionless", n2);
+  H5Fclose(f);
+  CHECK(n1 == 2);
+  CHECK(n2 == 2);
+  CHECK(imp0_nd == Approx(imp0 / (P0 * T)).epsilon(1e-12));
 }
