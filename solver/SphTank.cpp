@@ -68,6 +68,8 @@ void SphTank::do_advance(const slosh::RollMotion& a, const slosh::RollMotion& b)
   if (!started_) {
     sys_.start_at(a);
     last_h_ = sys_.measure().angular_momentum;
+    // The trapezoid's left end: the pressure in the frame the run starts in.
+    for (std::size_t k = 0; k < sensor_stats_.size(); ++k) sensor_stats_[k].start(sensor_pressure(k));
     started_ = true;
   }
   if (sampled_) {
