@@ -1,7 +1,8 @@
 // The SPH tank coupled to the roll of the reference barge (case 1 of
 // roll-model.md section 3) through the ship side's CoupledRoll: a coupled run
 // is stable and keeps its liquid, and it rolls the barge like the multimodal
-// tank in a gentle case where both are valid, the closer the finer the SPH.
+// tank in a gentle case where both are valid (within 5 % at the study's
+// settings; closer, and the closer the finer, with less artificial viscosity).
 
 #include "multimodal/MultimodalScene.hpp"
 #include "shipdynamics/Scene.hpp"
@@ -38,11 +39,11 @@ RollScene case1(const std::string& tank, double sw, int periods) {
 
 // The case-1 tank: across half the barge, h/B = 0.336, its bottom h/2 below G.
 #define CASE1_TANK "breadth: 0.1665, length: 1.0, depth: 0.056, height: 0.098, "
-// The study's SPH settings (barge_case1_sph.yaml) at n particles.
-std::string sph_tank(int n) {
+// The study's SPH settings (barge_case1_sph.yaml) at n particles (and artificial viscosity alpha).
+std::string sph_tank(int n, double alpha = 0.01) {
   return "model: sph, " CASE1_TANK "sph: {particles: " + std::to_string(n) +
-         ", h_over_dx: 1.29, kernel: cubic, walls: ghost, sound_speed: 10, viscosity: artificial, alpha: 0.01, "
-         "xsph: true, tensile_correction: true, tensile_form: simplified, integrator: predictor-corrector, "
+         ", h_over_dx: 1.29, kernel: cubic, walls: ghost, sound_speed: 10, viscosity: artificial, alpha: " +
+         std::to_string(alpha) + ", xsph: true, tensile_correction: true, tensile_form: simplified, integrator: predictor-corrector, "
          "courant: 0.15}";
 }
 const char* kMultimodal = "model: multimodal, " CASE1_TANK "modes: 11, damping: {viscosity: 4.0e-5}";
@@ -150,4 +151,40 @@ TEST_CASE("Coupled SPH and multimodal tanks roll the barge alike in gentle case 
   CHECK(std::abs(mean100) < 0.06);
   CHECK(std::abs(mean200) < 0.06);
   CHECK(apart < 0.04);
+}
+
+// The 4-5 % gap of the test above is the artificial viscosity: with a fifth of
+// the study's alpha (0.002) the SPH roll approaches the multimodal one as the
+// particles get finer. Measured with sph_coupled_bench (max |phi| over periods
+// 14-16, multimodal 2.781 deg): alpha 0.01: 100 particles -1.6 %, 200 -4.5 %,
+// 400 -4.1 %; alpha 0.002: 100 -3.2 %, 200 +0.1 %, 400 -0.8 %. Period by period
+// (4-16) the mean difference here is -3.7 % at 100 particles and -2.4 % at 200
+// (worst 4.3 %): the build-up periods lag, the last ones agree within 1 %.
+TEST_CASE("Coupled SPH with little artificial viscosity converges to the multimodal roll in gentle case 1",
+          "[sph][coupled]") {
+  const double sw = 3.675e-3;
+  const int periods = 16;
+  auto coarse = std::async(std::launch::async, [&] { return run_wave(case1(sph_tank(100, 0.002), sw, periods), 5.76); });
+  const WaveRunResult fine = run_wave(case1(sph_tank(200, 0.002), sw, periods), 5.76);
+  const WaveRunResult mm = run_wave(case1(kMultimodal, sw, periods), 5.76);
+  const WaveRunResult c = coarse.get();
+  REQUIRE(c.run.failure.empty());
+  REQUIRE(fine.run.failure.empty());
+  const std::vector<double> a100 = per_period_amplitude(c, periods), a200 = per_period_amplitude(fine, periods);
+  const std::vector<double> amm = per_period_amplitude(mm, periods);
+  double mean100 = 0, mean200 = 0, worst200 = 0;
+  for (int k = 3; k < periods; ++k) {
+    mean100 += (a100[k] / amm[k] - 1) / (periods - 3);
+    mean200 += (a200[k] / amm[k] - 1) / (periods - 3);
+    worst200 = std::max(worst200, std::abs(a200[k] / amm[k] - 1));
+  }
+  INFO("roll amplitude per period (deg)\n  SPH 100:" << list(a100) << "\n  SPH 200:" << list(a200)
+                                                  << "\n  multimodal:" << list(amm));
+  INFO("against multimodal: 100 particles mean " << mean100 << "; 200 particles mean " << mean200 << ", worst "
+                                                 << worst200);
+  CHECK(std::abs(mean100) < 0.05);
+  CHECK(std::abs(mean200) < 0.035);
+  CHECK(std::abs(mean200) < std::abs(mean100));  // closer when finer
+  CHECK(worst200 < 0.05);
+  CHECK(std::abs(a200[periods - 1] / amm[periods - 1] - 1) < 0.025);  // the last period (measured +1.5 %)
 }
