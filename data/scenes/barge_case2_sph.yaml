@@ -4,8 +4,11 @@
 # multimodal model is invalid here (h/B below 0.28). Reference study's
 # settings: 3384 fluid particles, initial smoothing length 3.0e-3 m
 # (dx = sqrt(B h / 3384) = 2.347e-3 m, h/dx = 1.28), otherwise as case 1
-# (cubic kernel, ghost walls, c_s = 10 m/s, alpha = 0.01, XSPH, tensile
-# correction, predictor-corrector, C_f = 0.15, kinematic moment).
+# (cubic kernel, ghost walls, c_s = 10 m/s, alpha = 0.01, tensile correction,
+# predictor-corrector, C_f = 0.15, kinematic moment) except XSPH: with XSPH and
+# the tensile correction together every case-2 run tried (400 and 800
+# particles, also with MLS re-initialisation or delta-SPH) blows up after the
+# ramp, t = 17-23 s; without XSPH they run through (benchmarks/results/README.md).
 # Waves of steepness 7.35e-3, ramped over the first 10 wave periods.
 ship: ../ships/reference_barge.yaml
 tank:
@@ -22,7 +25,7 @@ tank:
     sound_speed: 10
     viscosity: artificial
     alpha: 0.01
-    xsph: true
+    xsph: false   # the study used XSPH; see above
     tensile_correction: true
     tensile_form: simplified  # the study's form (zeta = 0.01); Monaghan's eps_t = 0.2 blows up gentle sloshing (docs/sph.md)
     integrator: predictor-corrector

@@ -22,6 +22,7 @@ tank:
     alpha: 0.01
     xsph: true
     tensile_correction: true
+    tensile_form: simplified  # as data/scenes/barge_case1_sph.yaml
     integrator: predictor-corrector
     courant: 0.15
 forced:

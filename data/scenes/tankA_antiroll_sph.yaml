@@ -17,6 +17,7 @@ tank:
     kernel: cubic
     xsph: true
     tensile_correction: true
+    tensile_form: simplified  # the study's form (zeta = 0.01); Monaghan's eps_t = 0.2 runs away in gentle sloshing (docs/sph.md)
     sound_speed: 25
     viscosity: artificial
     alpha: 0.02

@@ -28,6 +28,7 @@ tank:
     viscosity: cleary
     kinematic_viscosity: 0.0001458
     tensile_correction: true
+    tensile_form: simplified  # the study's form (zeta = 0.01); Monaghan's eps_t = 0.2 runs away in gentle sloshing (docs/sph.md)
     xsph: false
     moment_method: kinematic
     sensor_length: 0.0171
