@@ -91,13 +91,13 @@ def pressure_table(name, job_dir, t1):
     sensors = sorted({k[: -len("_peak_mean")] for k in rows[0] if k.endswith("_peak_mean")})
     for s in sensors:
         out += [f"Sensor `{s}` (dimensionless: P / (rho g d), impulse over t / T across the wetted part):", "",
-                "| case | T/T1 | cycles | mean peak | std peak | exp. mean peak | exp. std peak |"
+                "| case | T/T1 | cycles analysed | mean peak | std peak | exp. mean peak | exp. std peak |"
                 " mean impulse | std impulse | exp. mean impulse | exp. std impulse | ref. SPH impulse |",
                 "|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in rows:
             ratio = round(2 * math.pi / (float(r["omega"]) * t1), 2)
             ref = PRESSURE_REFERENCE.get(ratio, {})
-            out.append(f"| {ref.get('case', '-')} | {ratio:.2f} | {r.get(s + '_cycles', '?')} |"
+            out.append(f"| {ref.get('case', '-')} | {ratio:.2f} | {r.get(s + '_peak_cycles', '?')} ({r.get(s + '_impulse_wet_cycles', '?')} wet) |"
                        f" {fmt(r[s + '_peak_mean'], 3)} | {fmt(r[s + '_peak_std'], 3)} |"
                        f" {ref.get('peak_mean', '-')} | {ref.get('peak_std', '-')} |"
                        f" {fmt(r[s + '_impulse_mean'], 3)} | {fmt(r[s + '_impulse_std'], 3)} |"
