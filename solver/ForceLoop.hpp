@@ -92,10 +92,14 @@ class ForceLoop final : public ForceModel {
     Real* const AD = acc_.drho.data();
     Real* const AXY = acc_.xy.data();
     Real* const AXZ = acc_.xz.data();
-    Real* const AS = acc_.sig.data();
+    // The Courant condition needs only the largest sigma over all pairs with a
+    // fluid particle, so each band keeps its own maximum (a max is exact and
+    // order-free: the same result for any band split or thread count).
+    Real band_sigma[kBlocks] = {};
 #pragma omp parallel for schedule(static, 1) num_threads(s.threads)
     for (int blk = 0; blk < bands; ++blk) {
       const std::size_t a0 = band_begin[blk], a1 = band_begin[blk + 1];
+      Real sig = 0;
       std::uint32_t list[kChunk];
       for (std::size_t a = a0; a < a1; ++a) {
         const SourceKind ka = KIND[a];
@@ -104,7 +108,7 @@ class ForceLoop final : public ForceModel {
         const Real rhoa = RHO[a], pa = POR[a], ta = TEN[a], ma = M[a], irhoa = IRHO[a];
         int cy0, cy1, cz0, cz1;
         cells.stencil(ya, za, cy0, cy1, cz0, cz1);
-        Real ay = 0, az = 0, drho = 0, xy = 0, xz = 0, sig = AS[a];
+        Real ay = 0, az = 0, drho = 0, xy = 0, xz = 0;
         int cnt = 0;
         // Pass 2: the pair terms of the collected partners b > a.
         auto pairs = [&]() __attribute__((always_inline)) {
@@ -131,17 +135,16 @@ class ForceLoop final : public ForceModel {
               Real pterm = pa + POR[b];
               if (tensile) pterm += tensile_pair_term(tform, ta, TEN[b], pa, POR[b], kernel_.W(r) * inv_wdx);
               const Real c = pterm * F;
+              sig = sg > sig ? sg : sig;
               if (fa) {
                 drho += mb * cont;
                 ay -= mb * c * dy;
                 az -= mb * c * dz;
-                sig = sg > sig ? sg : sig;
                 if (boundary_partner) AD[t] += ma * cont;
               } else {
                 AD[t] += ma * cont;
                 AY[t] += ma * c * dy;
                 AZ[t] += ma * c * dz;
-                AS[t] = sg > AS[t] ? sg : AS[t];
                 if (boundary_partner) drho += mb * cont;
               }
               continue;
@@ -173,7 +176,6 @@ class ForceLoop final : public ForceModel {
               AXZ[t] += cx * ma * dvz;
             }
             sig = sg > sig ? sg : sig;
-            AS[t] = sg > AS[t] ? sg : AS[t];
           }
           cnt = 0;
         };
@@ -195,22 +197,23 @@ class ForceLoop final : public ForceModel {
         AD[a] += drho;
         AXY[a] += xy;
         AXZ[a] += xz;
-        AS[a] = sig;
       }
+      band_sigma[blk] = sig;
     }
     // Halos into the next band's first rows (disjoint ranges, fixed order: own sums, then halo).
     for (int blk = 0; blk + 1 < bands; ++blk)
       for (std::size_t a = band_begin[blk + 1]; a < halo_end[blk]; ++a) {
         AY[a] += AY[n + a], AZ[a] += AZ[n + a], AD[a] += AD[n + a];
         AXY[a] += AXY[n + a], AXZ[a] += AXZ[n + a];
-        AS[a] = AS[n + a] > AS[a] ? AS[n + a] : AS[a];
       }
+    rates.sigma_max = 0;
+    for (int blk = 0; blk < bands; ++blk) rates.sigma_max = std::max(rates.sigma_max, band_sigma[blk]);
     // Fixed-order reduction of the bands into the rates.
 #pragma omp parallel for schedule(static) num_threads(s.threads)
     for (long a = 0; a < static_cast<long>(n); ++a) {
       const SourceKind ka = KIND[a];
       if (ka == SourceKind::Ghost) continue;
-      const Real ay = AY[a], az = AZ[a], drho = AD[a], xy = AXY[a], xz = AXZ[a], sig = AS[a];
+      const Real ay = AY[a], az = AZ[a], drho = AD[a], xy = AXY[a], xz = AXZ[a];
       const std::size_t i = src.index[static_cast<std::size_t>(a)];
       if (ka == SourceKind::Boundary) {
         brates.drho[i] = drho;
@@ -221,7 +224,6 @@ class ForceLoop final : public ForceModel {
       rates.drho[i] = drho;
       rates.uy[i] = xy;
       rates.uz[i] = xz;
-      rates.sigma[i] = sig;
     }
   }
 
@@ -340,12 +342,12 @@ class ForceLoop final : public ForceModel {
  private:
   // Sums of the symmetric pair loop, by sorted source index.
   struct Accumulator {
-    std::vector<Real> ay, az, drho, xy, xz, sig;
+    std::vector<Real> ay, az, drho, xy, xz;
     void resize(std::size_t n) {
-      for (auto* v : {&ay, &az, &drho, &xy, &xz, &sig}) v->resize(n);
+      for (auto* v : {&ay, &az, &drho, &xy, &xz}) v->resize(n);
     }
     void zero(std::size_t a, std::size_t b) {
-      for (auto* v : {&ay, &az, &drho, &xy, &xz, &sig})
+      for (auto* v : {&ay, &az, &drho, &xy, &xz})
         std::fill(v->begin() + static_cast<long>(a), v->begin() + static_cast<long>(std::max(a, b)), 0.0);
     }
   };

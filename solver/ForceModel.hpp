@@ -45,8 +45,8 @@ class ForceModel {
 
   /// Pair sums over the cell-sorted sources: for every fluid source fills
   /// fy, fz (pair forces per unit mass), drho, uy/uz (XSPH correction only:
-  /// the caller adds v) and sigma of `rates`, indexed by fluid index; for every
-  /// boundary source fills brates.drho.
+  /// the caller adds v) of `rates`, indexed by fluid index, and rates.sigma_max;
+  /// for every boundary source fills brates.drho.
   virtual void evaluate(const SourceParticles& sorted, const CellList& cells, const PairSettings& s,
                         ParticleRates& rates, BoundaryRates& brates) const = 0;
 

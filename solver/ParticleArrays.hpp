@@ -34,10 +34,13 @@ struct ParticleRates {
   std::vector<Real> fy, fz;    ///< m/s^2, the part from the pair and wall forces only (the wall load)
   std::vector<Real> drho;      ///< kg/m^3/s
   std::vector<Real> uy, uz;    ///< m/s, the velocity that moves the particle (v, or the XSPH velocity)
-  std::vector<Real> sigma;     ///< 1/s, max_b |v_ab . r_ab| / (r^2 + 0.01 h^2) (Courant condition)
+  /// 1/s, max over the fluid particles a and their partners b of |v_ab . r_ab| / (r^2 + 0.01 h^2)
+  /// (Courant condition; only this maximum is needed, so no per-particle array).
+  Real sigma_max = 0.0;
 
   void resize(std::size_t n) {
-    for (auto* v : {&ay, &az, &fy, &fz, &drho, &uy, &uz, &sigma}) v->assign(n, 0.0);
+    for (auto* v : {&ay, &az, &fy, &fz, &drho, &uy, &uz}) v->assign(n, 0.0);
+    sigma_max = 0.0;
   }
 };
 

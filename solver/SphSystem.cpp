@@ -145,9 +145,9 @@ void SphSystem::evaluate(Real t) {
 }
 
 Real SphSystem::stable_dt() const {
-  Real sig = 0, v2 = 0, a2 = 0;
+  const Real sig = rates_.sigma_max;
+  Real v2 = 0, a2 = 0;
   for (std::size_t i = 0; i < fluid_.size(); ++i) {
-    sig = std::max(sig, rates_.sigma[i]);
     v2 = std::max(v2, fluid_.vy[i] * fluid_.vy[i] + fluid_.vz[i] * fluid_.vz[i]);
     a2 = std::max(a2, rates_.ay[i] * rates_.ay[i] + rates_.az[i] * rates_.az[i]);
   }
@@ -174,7 +174,7 @@ void SphSystem::resort_by_cell() {
     v.swap(scratch_);
   };
   for (auto* v : {&fluid_.y, &fluid_.z, &fluid_.vy, &fluid_.vz, &fluid_.rho, &p_, &rates_.ay, &rates_.az,
-                  &rates_.fy, &rates_.fz, &rates_.drho, &rates_.uy, &rates_.uz, &rates_.sigma})
+                  &rates_.fy, &rates_.fz, &rates_.drho, &rates_.uy, &rates_.uz})
     apply(*v);
 }
 
