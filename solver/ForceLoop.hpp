@@ -42,7 +42,6 @@ class ForceLoop final : public ForceModel {
     const Real inv_wdx = 1.0 / kernel_.W(s.dx);
     const Real eta2 = 0.01 * s.h * s.h;
     const Real diff_k = 2.0 * s.delta * s.h * s.sound_speed;
-    const bool diffusion = diff_k != 0.0;
     // rho^H_a - rho^H_b = (rho0 / c_s^2) g . r_ab: the hydrostatic density difference (linearised EOS).
     const Real hgy = s.rho0 / (s.sound_speed * s.sound_speed) * s.g.y;
     const Real hgz = s.rho0 / (s.sound_speed * s.sound_speed) * s.g.z;
@@ -76,22 +75,19 @@ class ForceLoop final : public ForceModel {
         row_start[bands++] = row + 1;
     }
     row_start[bands] = nz;
-    // acc_ holds 2n entries per field: [0, n) every particle's own sums, [n, 2n)
-    // the halo (written by the band below; the bands' halo ranges are disjoint).
+    // acc_ holds 2n entries: [0, n) every particle's own sums, [n, 2n) the
+    // halo (written by the band below; the bands' halo ranges are disjoint).
     std::size_t band_begin[kBlocks + 1], halo_end[kBlocks];
     for (int blk = 0; blk <= bands; ++blk) band_begin[blk] = blk == bands ? n : cells.row_begin(0, row_start[blk]);
-    acc_.resize(2 * n);
+    acc_.resize(2 * n, xsph);
     acc_.zero(0, n);
     for (int blk = 0; blk < bands; ++blk) {
       const int last = std::min(nz - 1, row_start[blk + 1] + reach - 1);
       halo_end[blk] = blk + 1 < bands ? cells.row_end(ny - 1, last) : n;
       acc_.zero(n + band_begin[blk + 1], n + halo_end[blk]);
     }
-    Real* const AY = acc_.ay.data();
-    Real* const AZ = acc_.az.data();
-    Real* const AD = acc_.drho.data();
-    Real* const AXY = acc_.xy.data();
-    Real* const AXZ = acc_.xz.data();
+    PairSums* const ACC = acc_.sums.data();
+    Vec2* const AX = acc_.xsph.data();  // empty unless XSPH is on
     // The Courant condition needs only the largest sigma over all pairs with a
     // fluid particle, so each band keeps its own maximum (a max is exact and
     // order-free: the same result for any band split or thread count).
@@ -100,7 +96,13 @@ class ForceLoop final : public ForceModel {
     for (int blk = 0; blk < bands; ++blk) {
       const std::size_t a0 = band_begin[blk], a1 = band_begin[blk + 1];
       Real sig = 0;
-      std::uint32_t list[kChunk];
+      // Partners b > a within the support: fluid partners of a fluid particle
+      // (`fluid_list`), and the mixed fluid-wall pairs (`wall_list`); wall-wall
+      // pairs do nothing and are dropped. Two lists so that the fluid-fluid
+      // pass, nearly all the work, has no branch on the particle kinds.
+      std::uint32_t fluid_list[kChunk], wall_list[kChunk];
+      // Per-pair results of the fluid-fluid pass, for the partner's scatter.
+      alignas(16) Real pay[kChunk], paz[kChunk], pdrho[kChunk], psig[kChunk], pxy[kChunk], pxz[kChunk];
       for (std::size_t a = a0; a < a1; ++a) {
         const SourceKind ka = KIND[a];
         const bool fa = ka == SourceKind::Fluid;
@@ -109,14 +111,93 @@ class ForceLoop final : public ForceModel {
         int cy0, cy1, cz0, cz1;
         cells.stencil(ya, za, cy0, cy1, cz0, cz1);
         Real ay = 0, az = 0, drho = 0, xy = 0, xz = 0;
-        int cnt = 0;
-        // Pass 2: the pair terms of the collected partners b > a.
-        auto pairs = [&]() __attribute__((always_inline)) {
-          for (int k = 0; k < cnt; ++k) {
-            const std::size_t b = list[k];
+        int nf = 0, nw = 0;
+        // The partner's slot: its own band, or the halo.
+        auto slot = [&](std::size_t b) { return b < a1 ? b : b + n; };
+
+        // Fluid-fluid pairs. First the pair terms into local arrays, in a loop
+        // without branches or stores to shared memory, which the compiler
+        // vectorises (2 pairs per SSE2 square root and division); then the
+        // scatter to the partners, scalar.
+        auto fluid_pairs = [&]() __attribute__((always_inline)) {
+          Real s_ay = 0, s_az = 0, s_drho = 0;
+          for (int k = 0; k < nf; ++k) {
+            const std::size_t b = fluid_list[k];
+            const Real dy = ya - Y[b], dz = za - Z[b];
+            const Real r2 = dy * dy + dz * dz;
+            const Real r = std::sqrt(r2);
+            const Real F = kernel_.F(r);
+            const Real dvy = vya - VY[b], dvz = vza - VZ[b];
+            const Real vr = dvy * dy + dvz * dz;
+            const Real mb = M[b], rhob = RHO[b];
+            const Real inv_r2e = 1.0 / (r2 + eta2);
+            const Real cont = vr * F;  // continuity: drho_a += m_b cont, drho_b += m_a cont
+            const Real sg = std::abs(vr) * inv_r2e;
+            const Real c = (pa + POR[b] + visc_.Pi(vr, inv_r2e, rhoa, rhob)) * F;
+            // Density diffusion (zero when off: diff_k = 0 adds exact zeros, no branch).
+            const Real rhoT = (rhoa - rhob) - (hgy * dy + hgz * dz);
+            const Real d = diff_k * rhoT * r2 * F * inv_r2e;
+            s_drho += mb * cont + d * mb * IRHO[b];
+            s_ay -= mb * c * dy;
+            s_az -= mb * c * dz;
+            psig[k] = sg;
+            pdrho[k] = ma * cont - d * ma * irhoa;
+            pay[k] = ma * c * dy;
+            paz[k] = ma * c * dz;
+          }
+          if (need_w) {
+            // XSPH and the tensile correction need W: a second, rarely used pass
+            // that corrects the pressure term (scene options, off by default).
+            for (int k = 0; k < nf; ++k) {
+              const std::size_t b = fluid_list[k];
+              const Real dy = ya - Y[b], dz = za - Z[b];
+              const Real r2 = dy * dy + dz * dz;
+              const Real r = std::sqrt(r2);
+              const Real w = kernel_.W(r);
+              if (tensile) {
+                const Real c = tensile_pair_term(tform, ta, TEN[b], pa, POR[b], w * inv_wdx) * kernel_.F(r);
+                s_ay -= M[b] * c * dy;
+                s_az -= M[b] * c * dz;
+                pay[k] += ma * c * dy;
+                paz[k] += ma * c * dz;
+              }
+              if (xsph) {
+                const Real cx = xsph_k * w / (rhoa + RHO[b]);
+                const Real dvy = vya - VY[b], dvz = vza - VZ[b];
+                xy -= cx * M[b] * dvy;
+                xz -= cx * M[b] * dvz;
+                pxy[k] = cx * ma * dvy;
+                pxz[k] = cx * ma * dvz;
+              }
+            }
+          }
+          for (int k = 0; k < nf; ++k) {
+            PairSums& t = ACC[slot(fluid_list[k])];
+            t.ay += pay[k];
+            t.az += paz[k];
+            t.drho += pdrho[k];
+            // Scalar: with NaNs kept (no -ffinite-math-only) a max does not vectorise.
+            sig = psig[k] > sig ? psig[k] : sig;
+          }
+          if (xsph)
+            for (int k = 0; k < nf; ++k) {
+              Vec2& t = AX[slot(fluid_list[k])];
+              t.y += pxy[k];
+              t.z += pxz[k];
+            }
+          ay += s_ay;
+          az += s_az;
+          drho += s_drho;
+          nf = 0;
+        };
+
+        // Fluid with a ghost or a boundary particle (either may be a): pressure
+        // and continuity for the fluid particle; a boundary particle integrates
+        // its density. No viscosity (free-slip walls), no diffusion, no XSPH.
+        auto wall_pairs = [&]() __attribute__((always_inline)) {
+          for (int k = 0; k < nw; ++k) {
+            const std::size_t b = wall_list[k];
             const SourceKind kb = KIND[b];
-            const bool fb = kb == SourceKind::Fluid;
-            if (!fa && !fb) continue;  // wall-wall pairs do nothing
             const Real dy = ya - Y[b], dz = za - Z[b];
             const Real r2 = dy * dy + dz * dz;
             const Real r = std::sqrt(r2);
@@ -124,87 +205,64 @@ class ForceLoop final : public ForceModel {
             const Real dvy = vya - VY[b], dvz = vza - VZ[b];
             const Real vr = dvy * dy + dvz * dz;
             const Real mb = M[b];
-            const Real inv_r2e = 1.0 / (r2 + eta2);
-            const Real cont = vr * F;  // continuity: drho_a += m_b cont, drho_b += m_a cont
-            const Real sg = std::abs(vr) * inv_r2e;
-            const std::size_t t = b < a1 ? b : b + n;  // the partner's slot: own band, or the halo
-            if (!fa || !fb) {
-              // Fluid with a ghost or a boundary particle: pressure and continuity
-              // for the fluid particle; a boundary particle integrates its density.
-              const bool boundary_partner = (fa ? kb : ka) == SourceKind::Boundary;
-              Real pterm = pa + POR[b];
-              if (tensile) pterm += tensile_pair_term(tform, ta, TEN[b], pa, POR[b], kernel_.W(r) * inv_wdx);
-              const Real c = pterm * F;
-              sig = sg > sig ? sg : sig;
-              if (fa) {
-                drho += mb * cont;
-                ay -= mb * c * dy;
-                az -= mb * c * dz;
-                if (boundary_partner) AD[t] += ma * cont;
-              } else {
-                AD[t] += ma * cont;
-                AY[t] += ma * c * dy;
-                AZ[t] += ma * c * dz;
-                if (boundary_partner) drho += mb * cont;
-              }
+            const Real cont = vr * F;
+            const Real sg = std::abs(vr) / (r2 + eta2);
+            sig = sg > sig ? sg : sig;
+            const bool boundary_partner = (fa ? kb : ka) == SourceKind::Boundary;
+            Real pterm = pa + POR[b];
+            if (tensile) pterm += tensile_pair_term(tform, ta, TEN[b], pa, POR[b], kernel_.W(r) * inv_wdx);
+            const Real c = pterm * F;
+            PairSums& t = ACC[slot(b)];
+            if (fa) {
+              drho += mb * cont;
+              ay -= mb * c * dy;
+              az -= mb * c * dz;
+              if (boundary_partner) t.drho += ma * cont;
+            } else {
+              t.drho += ma * cont;
+              t.ay += ma * c * dy;
+              t.az += ma * c * dz;
+              if (boundary_partner) drho += mb * cont;
+            }
+          }
+          nw = 0;
+        };
+
+        // Collect the partners b > a within the support, in cell order (rows
+        // below the particle's own hold only b < a), a row at a time in pieces
+        // that fit the lists.
+        for (int row = std::max(cz0, cells.cell_z(za)); row <= cz1; ++row) {
+          std::size_t b = std::max(cells.row_begin(cy0, row), a + 1);
+          const std::size_t e = cells.row_end(cy1, row);
+          while (b < e) {
+            const std::size_t room = static_cast<std::size_t>(kChunk - std::max(nf, nw));
+            if (room == 0) {
+              fluid_pairs();
+              wall_pairs();
               continue;
             }
-            // Fluid-fluid pair.
-            Real w = 0.0;
-            if (need_w) w = kernel_.W(r);
-            Real pterm = pa + POR[b] + visc_.Pi(vr, inv_r2e, rhoa, RHO[b]);
-            if (tensile) pterm += tensile_pair_term(tform, ta, TEN[b], pa, POR[b], w * inv_wdx);
-            const Real c = pterm * F;
-            Real da = mb * cont, db = ma * cont;
-            if (diffusion) {
-              const Real rhoT = (rhoa - RHO[b]) - (hgy * dy + hgz * dz);
-              const Real d = diff_k * rhoT * r2 * F * inv_r2e;
-              da += d * mb * IRHO[b];
-              db -= d * ma * irhoa;
-            }
-            drho += da;
-            AD[t] += db;
-            ay -= mb * c * dy;
-            az -= mb * c * dz;
-            AY[t] += ma * c * dy;
-            AZ[t] += ma * c * dz;
-            if (xsph) {
-              const Real cx = xsph_k * w / (rhoa + RHO[b]);
-              xy -= cx * mb * dvy;
-              xz -= cx * mb * dvz;
-              AXY[t] += cx * ma * dvy;
-              AXZ[t] += cx * ma * dvz;
-            }
-            sig = sg > sig ? sg : sig;
-          }
-          cnt = 0;
-        };
-        // Pass 1: partners b > a within the support, in cell order (rows below
-        // the particle's own hold only b < a).
-        for (int row = std::max(cz0, cells.cell_z(za)); row <= cz1; ++row) {
-          std::size_t b = cells.row_begin(cy0, row);
-          if (b <= a) b = a + 1;
-          for (const std::size_t e = cells.row_end(cy1, row); b < e; ++b) {
-            const Real dy = ya - Y[b], dz = za - Z[b];
-            list[cnt] = static_cast<std::uint32_t>(b);
-            cnt += dy * dy + dz * dz < supp2;
-            if (cnt == kChunk) pairs();
+            const std::size_t stop = std::min(e, b + room);
+            if (fa)
+              collect_for_fluid(Y, Z, KIND, b, stop, ya, za, supp2, fluid_list, nf, wall_list, nw);
+            else
+              collect_for_wall(Y, Z, KIND, b, stop, ya, za, supp2, wall_list, nw);
+            b = stop;
           }
         }
-        pairs();
-        AY[a] += ay;
-        AZ[a] += az;
-        AD[a] += drho;
-        AXY[a] += xy;
-        AXZ[a] += xz;
+        fluid_pairs();
+        wall_pairs();
+        ACC[a].ay += ay;
+        ACC[a].az += az;
+        ACC[a].drho += drho;
+        if (xsph) AX[a].y += xy, AX[a].z += xz;
       }
       band_sigma[blk] = sig;
     }
     // Halos into the next band's first rows (disjoint ranges, fixed order: own sums, then halo).
     for (int blk = 0; blk + 1 < bands; ++blk)
       for (std::size_t a = band_begin[blk + 1]; a < halo_end[blk]; ++a) {
-        AY[a] += AY[n + a], AZ[a] += AZ[n + a], AD[a] += AD[n + a];
-        AXY[a] += AXY[n + a], AXZ[a] += AXZ[n + a];
+        ACC[a].ay += ACC[n + a].ay, ACC[a].az += ACC[n + a].az, ACC[a].drho += ACC[n + a].drho;
+        if (xsph) AX[a].y += AX[n + a].y, AX[a].z += AX[n + a].z;
       }
     rates.sigma_max = 0;
     for (int blk = 0; blk < bands; ++blk) rates.sigma_max = std::max(rates.sigma_max, band_sigma[blk]);
@@ -213,17 +271,17 @@ class ForceLoop final : public ForceModel {
     for (long a = 0; a < static_cast<long>(n); ++a) {
       const SourceKind ka = KIND[a];
       if (ka == SourceKind::Ghost) continue;
-      const Real ay = AY[a], az = AZ[a], drho = AD[a], xy = AXY[a], xz = AXZ[a];
+      const PairSums& sum = ACC[a];
       const std::size_t i = src.index[static_cast<std::size_t>(a)];
       if (ka == SourceKind::Boundary) {
-        brates.drho[i] = drho;
+        brates.drho[i] = sum.drho;
         continue;
       }
-      rates.fy[i] = ay;
-      rates.fz[i] = az;
-      rates.drho[i] = drho;
-      rates.uy[i] = xy;
-      rates.uz[i] = xz;
+      rates.fy[i] = sum.ay;
+      rates.fz[i] = sum.az;
+      rates.drho[i] = sum.drho;
+      rates.uy[i] = xsph ? AX[a].y : 0.0;
+      rates.uz[i] = xsph ? AX[a].z : 0.0;
     }
   }
 
@@ -340,15 +398,57 @@ class ForceLoop final : public ForceModel {
   }
 
  private:
-  // Sums of the symmetric pair loop, by sorted source index.
+  // Candidates b in [b, e) within the support of a at (ya, za), appended to
+  // the lists branch-free (each candidate is written, the count advances only
+  // for a hit). Small functions of their own, so that this innermost loop
+  // keeps its pointers in registers.
+  // A fluid particle: fluid partners to fl, wall partners to wl.
+  static void collect_for_fluid(const Real* __restrict Y, const Real* __restrict Z, const SourceKind* KIND,
+                                std::size_t b, std::size_t e, Real ya, Real za, Real supp2,
+                                std::uint32_t* __restrict fl, int& nf_out, std::uint32_t* __restrict wl,
+                                int& nw_out) {
+    int nf = nf_out, nw = nw_out;
+    for (; b < e; ++b) {
+      const Real dy = ya - Y[b], dz = za - Z[b];
+      const int near = dy * dy + dz * dz < supp2;
+      const int fb = KIND[b] == SourceKind::Fluid;
+      fl[nf] = static_cast<std::uint32_t>(b);
+      wl[nw] = static_cast<std::uint32_t>(b);
+      nf += near & fb;
+      nw += near & (fb ^ 1);
+    }
+    nf_out = nf, nw_out = nw;
+  }
+  // A wall particle: only its fluid partners, to wl (wall-wall pairs do nothing).
+  static void collect_for_wall(const Real* __restrict Y, const Real* __restrict Z, const SourceKind* KIND,
+                               std::size_t b, std::size_t e, Real ya, Real za, Real supp2,
+                               std::uint32_t* __restrict wl, int& nw_out) {
+    int nw = nw_out;
+    for (; b < e; ++b) {
+      const Real dy = ya - Y[b], dz = za - Z[b];
+      wl[nw] = static_cast<std::uint32_t>(b);
+      nw += (dy * dy + dz * dz < supp2) & (KIND[b] == SourceKind::Fluid);
+    }
+    nw_out = nw;
+  }
+
+  // Sums of one particle in the symmetric pair loop, interleaved so that the
+  // update of a partner touches one cache line, not one per field.
+  struct alignas(32) PairSums {
+    Real ay, az, drho, unused;
+  };
+  // The sums by sorted source index; the XSPH sums apart, used only when on.
   struct Accumulator {
-    std::vector<Real> ay, az, drho, xy, xz;
-    void resize(std::size_t n) {
-      for (auto* v : {&ay, &az, &drho, &xy, &xz}) v->resize(n);
+    std::vector<PairSums> sums;
+    std::vector<Vec2> xsph;
+    void resize(std::size_t n, bool with_xsph) {
+      sums.resize(n);
+      xsph.resize(with_xsph ? n : 0);
     }
     void zero(std::size_t a, std::size_t b) {
-      for (auto* v : {&ay, &az, &drho, &xy, &xz})
-        std::fill(v->begin() + static_cast<long>(a), v->begin() + static_cast<long>(std::max(a, b)), 0.0);
+      b = std::max(a, b);
+      std::fill(sums.begin() + static_cast<long>(a), sums.begin() + static_cast<long>(b), PairSums{});
+      if (!xsph.empty()) std::fill(xsph.begin() + static_cast<long>(a), xsph.begin() + static_cast<long>(b), Vec2{});
     }
   };
   static constexpr int kBlocks = 4;  // fixed: the sums must not depend on the thread count

@@ -94,11 +94,12 @@ class WendlandC2Kernel {
     const Real t2 = t * t;
     return s_ * t2 * t2 * (2.0 * q + 1.0);
   }
+  // Written as a select, not an early return, so that the pair loop vectorises.
   Real F(Real r) const {
     const Real q = r * inv_h_;
-    if (q >= 2.0) return 0.0;
     const Real t = 1.0 - 0.5 * q;
-    return -5.0 * s_ * inv_h_ * inv_h_ * t * t * t;
+    const Real f = -5.0 * s_ * inv_h_ * inv_h_ * t * t * t;
+    return q < 2.0 ? f : 0.0;
   }
 
  private:

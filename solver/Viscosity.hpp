@@ -14,9 +14,11 @@ class MonaghanViscosity {
  public:
   static constexpr const char* name = "artificial";
   MonaghanViscosity(Real alpha, Real sound_speed, Real h) : k_(-2.0 * alpha * sound_speed * h) {}
+  // A select rather than a branch: the sign of v_ab . r_ab is unpredictable,
+  // and the select lets the pair loop vectorise.
   Real Pi(Real vr, Real inv_r2e, Real rho_a, Real rho_b) const {
-    if (vr >= 0.0) return 0.0;
-    return k_ * vr * inv_r2e / (rho_a + rho_b);  // rho_ab = (rho_a + rho_b)/2
+    const Real pi = k_ * vr * inv_r2e / (rho_a + rho_b);  // rho_ab = (rho_a + rho_b)/2
+    return vr < 0.0 ? pi : 0.0;
   }
 
  private:
