@@ -16,17 +16,6 @@ void CellList::configure(Real y0, Real y1, Real z0, Real z1, Real support, int c
   start_.assign(static_cast<std::size_t>(ny_ * nz_) + 1, 0);
 }
 
-// Particles outside the grid are put in its edge cells; they are outside the
-// tank and the solver's state check reports them after the step.
-int CellList::cell_y(Real y) const {
-  const int c = static_cast<int>(std::floor((y - y0_) * inv_cell_));
-  return std::min(std::max(c, 0), ny_ - 1);
-}
-int CellList::cell_z(Real z) const {
-  const int c = static_cast<int>(std::floor((z - z0_) * inv_cell_));
-  return std::min(std::max(c, 0), nz_ - 1);
-}
-
 void CellList::build(const Real* y, const Real* z, std::size_t n) {
   cell_.resize(n);
   order_.resize(n);

@@ -11,6 +11,8 @@
 
 #include "solver/Types.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -24,8 +26,17 @@ class CellList {
   /// Sorts n particles by cell; order()[k] is the k-th particle in cell order.
   void build(const Real* y, const Real* z, std::size_t n);
 
-  int cell_y(Real y) const;
-  int cell_z(Real z) const;
+  // Particles outside the grid are put in its edge cells; they are outside the
+  // tank and the solver's state check reports them after the step. Inline:
+  // called for every particle in every evaluation.
+  int cell_y(Real y) const {
+    const int c = static_cast<int>(std::floor((y - y0_) * inv_cell_));
+    return std::min(std::max(c, 0), ny_ - 1);
+  }
+  int cell_z(Real z) const {
+    const int c = static_cast<int>(std::floor((z - z0_) * inv_cell_));
+    return std::min(std::max(c, 0), nz_ - 1);
+  }
   int cells_y() const { return ny_; }
   int cells_z() const { return nz_; }
   int reach() const { return reach_; }

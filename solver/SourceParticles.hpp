@@ -35,6 +35,22 @@ struct SourceParticles {
     kind.reserve(n);
     index.reserve(n);
   }
+  /// Appends n fluid particles (fluid indices 0..n-1) as bulk copies: the
+  /// per-element push() costs more than the pair loop can spare.
+  void append_fluid(std::size_t n, const Real* y_, const Real* z_, const Real* vy_, const Real* vz_,
+                    const Real* rho_, const Real* p_, Real m_) {
+    y.insert(y.end(), y_, y_ + n);
+    z.insert(z.end(), z_, z_ + n);
+    vy.insert(vy.end(), vy_, vy_ + n);
+    vz.insert(vz.end(), vz_, vz_ + n);
+    rho.insert(rho.end(), rho_, rho_ + n);
+    p.insert(p.end(), p_, p_ + n);
+    m.insert(m.end(), n, m_);
+    kind.insert(kind.end(), n, SourceKind::Fluid);
+    const std::size_t first = index.size();
+    index.resize(first + n);
+    for (std::size_t i = 0; i < n; ++i) index[first + i] = static_cast<std::uint32_t>(i);
+  }
   /// Appends one particle; pressure-derived fields are filled by finalize().
   void push(Real y_, Real z_, Real vy_, Real vz_, Real rho_, Real p_, Real m_, SourceKind k, std::uint32_t idx) {
     y.push_back(y_);
@@ -60,10 +76,12 @@ struct SourceParticles {
       tensile[i] = tensile_particle_term(form, tensile_coefficient, p[i], r2);
     }
   }
-  /// this = other permuted by order (this[k] = other[order[k]]).
+  /// this = other permuted by order (this[k] = other[order[k]]), without the
+  /// pressure-derived fields: call finalize() on the result (cheaper than
+  /// computing them before and copying them).
   void gather(const SourceParticles& o, const std::vector<std::size_t>& order) {
     const std::size_t n = order.size();
-    for (auto* v : {&y, &z, &vy, &vz, &rho, &p, &p_over_rho2, &inv_rho, &tensile, &m}) v->resize(n);
+    for (auto* v : {&y, &z, &vy, &vz, &rho, &p, &m}) v->resize(n);
     kind.resize(n);
     index.resize(n);
     for (std::size_t k = 0; k < n; ++k) {
@@ -74,9 +92,6 @@ struct SourceParticles {
       vz[k] = o.vz[i];
       rho[k] = o.rho[i];
       p[k] = o.p[i];
-      p_over_rho2[k] = o.p_over_rho2[i];
-      inv_rho[k] = o.inv_rho[i];
-      tensile[k] = o.tensile[i];
       m[k] = o.m[i];
       kind[k] = o.kind[i];
       index[k] = o.index[i];

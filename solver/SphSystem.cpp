@@ -118,15 +118,14 @@ void SphSystem::evaluate(Real t) {
 
   // Sources: the fluid, then the wall's particles; cell-sorted copy.
   src_.clear();
-  for (long i = 0; i < n; ++i)
-    src_.push(fluid_.y[i], fluid_.z[i], fluid_.vy[i], fluid_.vz[i], fluid_.rho[i], p_[i], fluid_.mass,
-              SourceKind::Fluid, static_cast<std::uint32_t>(i));
+  src_.append_fluid(fluid_.size(), fluid_.y.data(), fluid_.z.data(), fluid_.vy.data(), fluid_.vz.data(),
+                    fluid_.rho.data(), p_.data(), fluid_.mass);
   walls_->add_sources(fluid_, p_, frame_, eos_, src_);
-  src_.finalize(pair_.tensile_form, !set_.tensile_correction ? 0.0
-                                    : pair_.tensile_form == TensileForm::Monaghan ? set_.tensile_eps
-                                                                                   : set_.tensile_zeta);
   cells_.build(src_.y.data(), src_.z.data(), src_.size());
   sorted_.gather(src_, cells_.order());
+  sorted_.finalize(pair_.tensile_form, !set_.tensile_correction ? 0.0
+                                       : pair_.tensile_form == TensileForm::Monaghan ? set_.tensile_eps
+                                                                                      : set_.tensile_zeta);
 
   pair_.g = frame_.g;
   force_->evaluate(sorted_, cells_, pair_, rates_, brates_);
