@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
     std::printf("wall s per simulated s     %.3f\n", wall / duration);
     std::printf("particle force evals / s   %.4g\n", evals * n_fluid / wall);
     std::printf("particle-steps / s         %.4g (fluid + wall)\n", s.steps() * double(n_fluid + n_wall) / wall);
-    std::printf("final moment (kinematic)   %.6g N m\n", sph.moment_kinematic());
+    std::printf("final moment (kinematic)   %.10g N m\n", sph.moment_kinematic());
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "sph_throughput: " << e.what() << "\n";
