@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 namespace slosh::sph {
 
@@ -47,7 +48,7 @@ class ForceLoop final : public ForceModel {
     const Real hgz = s.rho0 / (s.sound_speed * s.sound_speed) * s.g.z;
     const bool need_w = s.xsph || s.tensile, xsph = s.xsph, tensile = s.tensile;
     const TensileForm tform = s.tensile_form;
-    const Real xsph_k = 2.0 * s.xsph_eps;
+    const Real xsph_k = s.xsph ? 2.0 * s.xsph_eps : 0.0;
     const Real* Y = src.y.data();
     const Real* Z = src.z.data();
     const Real* VY = src.vy.data();
@@ -119,8 +120,11 @@ class ForceLoop final : public ForceModel {
         // without branches or stores to shared memory, which the compiler
         // vectorises (2 pairs per SSE2 square root and division); then the
         // scatter to the partners, scalar.
-        auto fluid_pairs = [&]() __attribute__((always_inline)) {
-          Real s_ay = 0, s_az = 0, s_drho = 0;
+        // with_w: std::true_type where XSPH or the tensile correction need W
+        // (scene options), so that the common case computes no W at all.
+        auto fluid_pairs = [&](auto with_w) __attribute__((always_inline)) {
+          constexpr bool kW = decltype(with_w)::value;
+          Real s_ay = 0, s_az = 0, s_drho = 0, s_xy = 0, s_xz = 0;
           for (int k = 0; k < nf; ++k) {
             const std::size_t b = fluid_list[k];
             const Real dy = ya - Y[b], dz = za - Z[b];
@@ -133,7 +137,14 @@ class ForceLoop final : public ForceModel {
             const Real inv_r2e = 1.0 / (r2 + eta2);
             const Real cont = vr * F;  // continuity: drho_a += m_b cont, drho_b += m_a cont
             const Real sg = std::abs(vr) * inv_r2e;
-            const Real c = (pa + POR[b] + visc_.Pi(vr, inv_r2e, rhoa, rhob)) * F;
+            Real pterm = pa + POR[b] + visc_.Pi(vr, inv_r2e, rhoa, rhob);
+            Real w = 0;
+            if constexpr (kW) {
+              w = kernel_.W(r);
+              const Real R = tensile_pair_term(tform, ta, TEN[b], pa, POR[b], w * inv_wdx);
+              pterm += tensile ? R : 0.0;  // a select, not a branch: the loop stays vectorisable
+            }
+            const Real c = pterm * F;
             // Density diffusion (zero when off: diff_k = 0 adds exact zeros, no branch).
             const Real rhoT = (rhoa - rhob) - (hgy * dy + hgz * dz);
             const Real d = diff_k * rhoT * r2 * F * inv_r2e;
@@ -144,31 +155,12 @@ class ForceLoop final : public ForceModel {
             pdrho[k] = ma * cont - d * ma * irhoa;
             pay[k] = ma * c * dy;
             paz[k] = ma * c * dz;
-          }
-          if (need_w) {
-            // XSPH and the tensile correction need W: a second, rarely used pass
-            // that corrects the pressure term (scene options, off by default).
-            for (int k = 0; k < nf; ++k) {
-              const std::size_t b = fluid_list[k];
-              const Real dy = ya - Y[b], dz = za - Z[b];
-              const Real r2 = dy * dy + dz * dz;
-              const Real r = std::sqrt(r2);
-              const Real w = kernel_.W(r);
-              if (tensile) {
-                const Real c = tensile_pair_term(tform, ta, TEN[b], pa, POR[b], w * inv_wdx) * kernel_.F(r);
-                s_ay -= M[b] * c * dy;
-                s_az -= M[b] * c * dz;
-                pay[k] += ma * c * dy;
-                paz[k] += ma * c * dz;
-              }
-              if (xsph) {
-                const Real cx = xsph_k * w / (rhoa + RHO[b]);
-                const Real dvy = vya - VY[b], dvz = vza - VZ[b];
-                xy -= cx * M[b] * dvy;
-                xz -= cx * M[b] * dvz;
-                pxy[k] = cx * ma * dvy;
-                pxz[k] = cx * ma * dvz;
-              }
+            if constexpr (kW) {
+              const Real cx = xsph_k * w / (rhoa + rhob);  // xsph_k = 0 when XSPH is off
+              s_xy -= cx * mb * dvy;
+              s_xz -= cx * mb * dvz;
+              pxy[k] = cx * ma * dvy;
+              pxz[k] = cx * ma * dvz;
             }
           }
           for (int k = 0; k < nf; ++k) {
@@ -188,7 +180,15 @@ class ForceLoop final : public ForceModel {
           ay += s_ay;
           az += s_az;
           drho += s_drho;
+          xy += s_xy;
+          xz += s_xz;
           nf = 0;
+        };
+        auto fluid_flush = [&]() __attribute__((always_inline)) {
+          if (need_w)
+            fluid_pairs(std::true_type{});
+          else
+            fluid_pairs(std::false_type{});
         };
 
         // Fluid with a ghost or a boundary particle (either may be a): pressure
@@ -237,7 +237,7 @@ class ForceLoop final : public ForceModel {
           while (b < e) {
             const std::size_t room = static_cast<std::size_t>(kChunk - std::max(nf, nw));
             if (room == 0) {
-              fluid_pairs();
+              fluid_flush();
               wall_pairs();
               continue;
             }
@@ -249,7 +249,7 @@ class ForceLoop final : public ForceModel {
             b = stop;
           }
         }
-        fluid_pairs();
+        fluid_flush();
         wall_pairs();
         ACC[a].ay += ay;
         ACC[a].az += az;

@@ -41,10 +41,12 @@ inline Real tensile_particle_term(TensileForm form, Real coefficient, Real p, Re
 }
 
 /// R_ab from the particle terms, the signs of the pressures (P/rho^2 of a and b) and f = W_ab / W(dx).
+/// Both forms are computed and one selected (no branches), so that the pair loop vectorises.
 inline Real tensile_pair_term(TensileForm form, Real ta, Real tb, Real por_a, Real por_b, Real f) {
-  if (form == TensileForm::Simplified) return (por_a < 0.0 || por_b < 0.0) ? ta + tb : 0.0;
+  const Real simplified = ((por_a < 0.0) | (por_b < 0.0)) ? ta + tb : 0.0;
   const Real f2 = f * f;
-  return (ta + tb) * f2 * f2;
+  const Real monaghan = (ta + tb) * f2 * f2;
+  return form == TensileForm::Simplified ? simplified : monaghan;
 }
 
 }  // namespace slosh::sph
