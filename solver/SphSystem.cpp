@@ -118,15 +118,14 @@ void SphSystem::evaluate(Real t) {
 
   // Sources: the fluid, then the wall's particles; cell-sorted copy.
   src_.clear();
-  for (long i = 0; i < n; ++i)
-    src_.push(fluid_.y[i], fluid_.z[i], fluid_.vy[i], fluid_.vz[i], fluid_.rho[i], p_[i], fluid_.mass,
-              SourceKind::Fluid, static_cast<std::uint32_t>(i));
+  src_.append_fluid(fluid_.size(), fluid_.y.data(), fluid_.z.data(), fluid_.vy.data(), fluid_.vz.data(),
+                    fluid_.rho.data(), p_.data(), fluid_.mass);
   walls_->add_sources(fluid_, p_, frame_, eos_, src_);
-  src_.finalize(pair_.tensile_form, !set_.tensile_correction ? 0.0
-                                    : pair_.tensile_form == TensileForm::Monaghan ? set_.tensile_eps
-                                                                                   : set_.tensile_zeta);
   cells_.build(src_.y.data(), src_.z.data(), src_.size());
   sorted_.gather(src_, cells_.order());
+  sorted_.finalize(pair_.tensile_form, !set_.tensile_correction ? 0.0
+                                       : pair_.tensile_form == TensileForm::Monaghan ? set_.tensile_eps
+                                                                                      : set_.tensile_zeta);
 
   pair_.g = frame_.g;
   force_->evaluate(sorted_, cells_, pair_, rates_, brates_);
@@ -145,9 +144,9 @@ void SphSystem::evaluate(Real t) {
 }
 
 Real SphSystem::stable_dt() const {
-  Real sig = 0, v2 = 0, a2 = 0;
+  const Real sig = rates_.sigma_max;
+  Real v2 = 0, a2 = 0;
   for (std::size_t i = 0; i < fluid_.size(); ++i) {
-    sig = std::max(sig, rates_.sigma[i]);
     v2 = std::max(v2, fluid_.vy[i] * fluid_.vy[i] + fluid_.vz[i] * fluid_.vz[i]);
     a2 = std::max(a2, rates_.ay[i] * rates_.ay[i] + rates_.az[i] * rates_.az[i]);
   }
@@ -174,7 +173,7 @@ void SphSystem::resort_by_cell() {
     v.swap(scratch_);
   };
   for (auto* v : {&fluid_.y, &fluid_.z, &fluid_.vy, &fluid_.vz, &fluid_.rho, &p_, &rates_.ay, &rates_.az,
-                  &rates_.fy, &rates_.fz, &rates_.drho, &rates_.uy, &rates_.uz, &rates_.sigma})
+                  &rates_.fy, &rates_.fz, &rates_.drho, &rates_.uy, &rates_.uz})
     apply(*v);
 }
 
