@@ -80,6 +80,8 @@ sph::SphTankSettings read_sph_tank_settings(SceneSection& tank, const ShipSite& 
     // Wetted part of a sensor's signal: p above this fraction of P0 = rho g d
     // (forced-tanks.md, "Wall-pressure statistics": about 2 %).
     out.sensor_wet_threshold = p.number("sensor_wet_threshold", 0.02, Range{0.0, 1.0, true, true}, "P0");
+    // Transducer lag applied before the peaks and impulses (SensorFilter.hpp).
+    out.sensor_time_constant = p.number("sensor_time_constant", 0.0, Range::non_negative(), "s");
   }
   if (p.has("snapshots")) {
     SceneSection snap = p.section("snapshots");

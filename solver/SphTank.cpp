@@ -42,6 +42,8 @@ SphTank::SphTank(const SphTankSettings& s) : set_(s), sys_(s.sph) {
   moment_kinematic_ = set_.length * m.weight_moment;
   inertia_ = set_.length * m.inertia;
   for (std::size_t k = 0; k < set_.sensors.size(); ++k) {
+    sensor_filters_.emplace_back(set_.sensor_time_constant);
+    sensor_filters_.back().reset(sensor_pressure(k));
     sensor_stats_.emplace_back(set_.sensor_wet_threshold * reference_pressure());
     sensor_stats_.back().start(sensor_pressure(k));
   }
@@ -69,7 +71,10 @@ void SphTank::do_advance(const slosh::RollMotion& a, const slosh::RollMotion& b)
     sys_.start_at(a);
     last_h_ = sys_.measure().angular_momentum;
     // The trapezoid's left end: the pressure in the frame the run starts in.
-    for (std::size_t k = 0; k < sensor_stats_.size(); ++k) sensor_stats_[k].start(sensor_pressure(k));
+    for (std::size_t k = 0; k < sensor_stats_.size(); ++k) {
+      sensor_filters_[k].reset(sensor_pressure(k));
+      sensor_stats_[k].start(sensor_pressure(k));
+    }
     started_ = true;
   }
   if (sampled_) {
@@ -86,7 +91,9 @@ void SphTank::do_advance(const slosh::RollMotion& a, const slosh::RollMotion& b)
     ht_.push_back(s.time());
     hv_.push_back(s.measure().angular_momentum);
     // Sensor peaks and impulses at every step (impacts last milliseconds).
-    for (std::size_t k = 0; k < sensor_stats_.size(); ++k) sensor_stats_[k].step(s.time() - t_prev, sensor_pressure(k));
+    const double dt = s.time() - t_prev;
+    for (std::size_t k = 0; k < sensor_stats_.size(); ++k)
+      sensor_stats_[k].step(dt, sensor_filters_[k].step(dt, sensor_pressure(k)));
     t_prev = s.time();
   });
   measure_end(b, fitted_slope_at_end(ht_, hv_));

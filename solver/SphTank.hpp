@@ -10,6 +10,7 @@
 #include "shipdynamics/TankModel.hpp"
 #include "solver/ParticleSnapshots.hpp"
 #include "solver/SensorAccumulator.hpp"
+#include "solver/SensorFilter.hpp"
 #include "solver/SphSystem.hpp"
 
 #include <memory>
@@ -36,6 +37,7 @@ struct SphTankSettings {
   SphSettings sph;
   std::vector<PressureSensor> sensors;
   Real sensor_wet_threshold = 0.02;  ///< fraction of P0 = rho0 g depth above which a sensor counts as wetted
+  Real sensor_time_constant = 0.0;   ///< s, first-order low-pass of the sensor signal before peaks and impulses (SensorFilter.hpp); 0: none
   std::vector<Real> probes_y;     ///< m, free-surface elevation probes at these y
   std::string snapshot_base;      ///< snapshots to <base>.h5 / <base>.xmf; empty: none
   Real snapshot_interval = 0.0;   ///< s, between snapshots (at the first coupling time past each multiple)
@@ -97,6 +99,7 @@ class SphTank final : public slosh::TankModel {
   double last_h_ = 0.0;          // H at the end of the last interval (per unit length)
   double moment_force_ = 0.0, moment_kinematic_ = 0.0, inertia_ = 0.0, phi_ddot_ = 0.0;
   LiquidMeasures last_;
+  std::vector<SensorFilter> sensor_filters_;    // one per sensor: the signal the statistics see
   std::vector<SensorAccumulator> sensor_stats_;  // one per sensor: peak and wetted integral since the last sample
   mutable bool sampled_ = false;                 // sample() was called: begin new intervals at the next advance
   std::unique_ptr<ParticleSnapshots> snapshots_;

@@ -8,6 +8,7 @@
 #include "shipdynamics/CycleStatistics.hpp"
 #include "shipdynamics/ForcedRoll.hpp"
 #include "solver/SensorAccumulator.hpp"
+#include "solver/SensorFilter.hpp"
 #include "solver/SphTank.hpp"
 
 #include <catch2/catch.hpp>
@@ -274,4 +275,32 @@ TEST_CASE("slosh forced writes per-cycle sensor statistics consistent with their
   CHECK(n1 == 2);
   CHECK(n2 == 2);
   CHECK(imp0_nd == Approx(imp0 / (P0 * T)).epsilon(1e-12));
+}
+
+// The sensor's transducer lag tau y' + y = p: its step response is
+// 1 - exp(-t/tau) whatever the steps (exact for a pressure held over a step),
+// and a sine of frequency w comes out with the gain 1 / sqrt(1 + (w tau)^2).
+TEST_CASE("The sensor low-pass has the step response and the gain of a first-order lag", "[sph][sensors]") {
+  const double tau = 2e-3;
+  slosh::sph::SensorFilter f(tau);
+  f.reset(0.0);
+  double t = 0.0;
+  const double dts[] = {1e-5, 7e-4, 3e-5, 2.5e-4, 1.3e-3};
+  for (int k = 0; k < 40; ++k) {
+    const double dt = dts[k % 5];
+    t += dt;
+    f.step(dt, 1.0);
+    REQUIRE(f.value() == Approx(1.0 - std::exp(-t / tau)).margin(1e-12));
+  }
+  const double w = 2.0 * std::acos(-1.0) * 200.0, dt = 1e-6;  // 200 Hz, w tau = 2.51
+  slosh::sph::SensorFilter g(tau);
+  g.reset(0.0);
+  double peak = 0.0;
+  for (int i = 1; i <= 100000; ++i) {  // 0.1 s: 50 time constants, then the last periods
+    const double y = g.step(dt, std::sin(w * (i - 0.5) * dt));
+    if (i > 80000) peak = std::max(peak, y);
+  }
+  CHECK(peak == Approx(1.0 / std::sqrt(1.0 + w * tau * w * tau)).epsilon(1e-3));
+  slosh::sph::SensorFilter none(0.0);
+  CHECK(none.step(1e-3, 123.0) == 123.0);  // tau = 0: the signal itself
 }
