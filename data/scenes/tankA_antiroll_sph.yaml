@@ -3,7 +3,10 @@
 # Settings of the reference study (sph.md, tank A column): 2541 fluid
 # particles, cubic kernel, XSPH, tensile correction, c_s = 25 m/s,
 # artificial viscosity alpha = 0.02, repulsive boundary particles, no density
-# re-initialisation, predictor-corrector with C_f = 0.15, kinematic moment.
+# re-initialisation, predictor-corrector with C_f = 0.15, kinematic moment,
+# except the walls: the study's repulsive boundary particles (walls: repulsive)
+# launch the first fluid row at rest within 0.1 s (docs/sph.md, known
+# limitations), so this scene uses ghost walls.
 environment: {density: 1000, gravity: 9.81}
 tank:
   model: sph
@@ -21,7 +24,7 @@ tank:
     sound_speed: 25
     viscosity: artificial
     alpha: 0.02
-    walls: repulsive
+    walls: ghost   # the study: repulsive (see above)
     density: none
     integrator: predictor-corrector
     courant: 0.15
