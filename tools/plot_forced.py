@@ -9,9 +9,7 @@ diagram M_a sin(eps) (damping) against M_a cos(eps) (in phase) of
 forced-tanks.md. With --x period_ratio the abscissa is T/T1 = 2 pi / (omega T1).
 Points whose `periodic` flag is 0 are drawn as open markers.
 """
-import csv
 import math
-import os
 import sys
 
 import matplotlib
@@ -19,13 +17,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from result_tables import labelled_table  # noqa: E402
+
 
 def read(spec):
-    label, sep, path = spec.partition("=")
-    if not sep:
-        label, path = os.path.basename(os.path.dirname(os.path.abspath(spec))), spec
-    with open(path, newline="") as f:
-        rows = [r for r in csv.DictReader(line for line in f if not line.startswith("#"))]
+    label, rows = labelled_table(spec)
     col = lambda k: [float(r[k]) for r in rows]  # noqa: E731
     return label, col("omega"), col("moment_amplitude"), col("phase_lag_deg"), col("moment_in_phase"), \
         col("moment_quadrature"), [r["periodic"] == "1" for r in rows]

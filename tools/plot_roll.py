@@ -9,8 +9,6 @@ roll reduction 1 - phi/phi_first) or a `slosh sweep` table (sweep.csv: one
 curve, labelled LABEL or by its folder). Points whose `periodic` flag is 0 are
 drawn as open markers.
 """
-import csv
-import os
 import sys
 
 import matplotlib
@@ -18,13 +16,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from result_tables import labelled_table  # noqa: E402
+
 
 def curves(spec):
-    label, sep, path = spec.partition("=")
-    if not sep:
-        label, path = os.path.basename(os.path.dirname(os.path.abspath(spec))), spec
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
+    label, rows = labelled_table(spec)
     w = [float(r["omega"]) for r in rows]
     amp, red = [], []
     if "roll_amplitude_deg" in rows[0]:
