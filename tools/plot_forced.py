@@ -3,7 +3,8 @@
 
 usage: plot_forced.py OUT.png [--title TEXT] [--x omega|period_ratio --t1 T1] [LABEL=]FILE ...
 
-Each FILE is a `slosh forced` table (forced.csv). Three panels: moment
+Each FILE is a `slosh forced` table (forced.csv); files with the same LABEL
+are drawn as one series. Three panels: moment
 amplitude M_a, phase lag eps of the moment behind the roll, and the phase
 diagram M_a sin(eps) (damping) against M_a cos(eps) (in phase) of
 forced-tanks.md. With --x period_ratio the abscissa is T/T1 = 2 pi / (omega T1).
@@ -56,8 +57,15 @@ def main(argv):
         print("plot_forced.py: --x period_ratio needs --t1 T1", file=sys.stderr)
         return 2
     fig, (a1, a2, a3) = plt.subplots(1, 3, figsize=(14, 4.2))
+    series = {}  # files given the same label are one series (e.g. a sweep run in two parts)
     for spec in args:
-        label, w, amp, eps, mc, ms, periodic = read(spec)
+        label, *cols = read(spec)
+        merged = series.setdefault(label, [[] for _ in cols])
+        for m, c in zip(merged, cols):
+            m.extend(c)
+    for label, cols in series.items():
+        rows = sorted(zip(*cols))
+        w, amp, eps, mc, ms, periodic = (list(c) for c in zip(*rows))
         x = [2 * math.pi / (wi * t1) for wi in w] if xkind == "period_ratio" else w
         marked(a1, x, amp, periodic, "-", label=label)
         marked(a2, x, eps, periodic, "-", label=label)
