@@ -6,7 +6,9 @@
 # re-initialisation, predictor-corrector with C_f = 0.15, kinematic moment,
 # except the walls: the study's repulsive boundary particles (walls: repulsive)
 # launch the first fluid row at rest within 0.1 s (docs/sph.md, known
-# limitations), so this scene uses ghost walls.
+# limitations), so this scene uses ghost walls; and XSPH: with it and the
+# tensile correction the four lowest validation frequencies (1.59-3.98 rad/s)
+# stop on a bottom-row density drop, without it all run (validation/README.md).
 environment: {density: 1000, gravity: 9.81}
 tank:
   model: sph
@@ -18,7 +20,7 @@ tank:
   sph:
     particles: 2541
     kernel: cubic
-    xsph: true
+    xsph: false   # the study used XSPH; see above
     tensile_correction: true
     tensile_form: simplified  # the study's form (zeta = 0.01); Monaghan's eps_t = 0.2 runs away in gentle sloshing (docs/sph.md)
     sound_speed: 25
