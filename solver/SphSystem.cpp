@@ -238,7 +238,13 @@ void SphSystem::check_state() const {
          << " (y = " << fluid_.y[i] << " m, z = " << fluid_.z[i] << " m, v = (" << fluid_.vy[i] << ", "
          << fluid_.vz[i] << ") m/s, rho = " << fluid_.rho[i] << " kg/m^3; tank y in [" << geo_.y_left << ", "
          << geo_.y_right << "], z in [" << geo_.z_bottom << ", " << geo_.z_roof << "], density band +-"
-         << set_.density_band * 100 << " %)";
+         << set_.density_band * 100 << " %";
+      // How much liquid surrounds it (sum of fluid volumes times W; about 1
+      // inside the liquid, near 0 for an isolated droplet): tells a blow-up
+      // in the bulk from a stray particle.
+      if (std::isfinite(fluid_.y[i]) && std::isfinite(fluid_.z[i]) && geo_.inside(fluid_.y[i], fluid_.z[i]))
+        os << "; fluid fraction around it " << force_->fluid_fraction_at(sorted_, cells_, {fluid_.y[i], fluid_.z[i]});
+      os << ")";
       throw TankModelError(os.str());
     }
   }
