@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <vector>
 #include <string>
 
 using namespace slosh::sph;
@@ -72,4 +73,48 @@ TEST_CASE("SPH results are bitwise identical on 1 and 2 threads", "[sph][threads
   const double f1 = one.moment_force(), f2 = two.moment_force();
   CHECK(std::memcmp(&m1, &m2, sizeof m1) == 0);
   CHECK(std::memcmp(&f1, &f2, sizeof f1) == 0);
+}
+
+// A bad number is caught where it arises: the run stops with a TankModelError
+// that names the particle, the time and the step, and what was wrong.
+TEST_CASE("SPH stops on a bad number and names the particle with its time and step", "[sph]") {
+  const SphTankSettings s = sphtest::settings_from_yaml(violent_tank(1));
+  SphSystem sys(s.sph);
+  const slosh::RollMotion rest{0.0, 0.0, 0.0, 0.0}, later{0.01, 0.0, 0.0, 0.0};
+  sys.start_at(rest);
+  sys.set_motion(rest, later);
+  const double y7 = sys.fluid().y[7], z7 = sys.fluid().z[7], reach = sys.force_model().support();
+  std::vector<double> y0(sys.fluid().y.begin(), sys.fluid().y.end()), z0(sys.fluid().z.begin(), sys.fluid().z.end());
+  sys.fluid().vy[7] = std::nan("");
+  std::string what;
+  try {
+    sys.advance_to(later.t, [](const SphSystem&) {});
+  } catch (const slosh::TankModelError& e) {
+    what = e.what();
+  }
+  INFO(what);
+  // Within the step the NaN reaches the neighbours' densities; the report names
+  // the first bad particle, which must be 7 or one of its neighbours.
+  const std::size_t at = what.find("particle ");
+  REQUIRE(at != std::string::npos);
+  const std::size_t named = std::stoul(what.substr(at + 9));
+  CHECK(std::hypot(y0[named] - y7, z0[named] - z7) < reach);
+  CHECK(what.find("non-finite") != std::string::npos);
+  CHECK(what.find(" at t = ") != std::string::npos);
+  CHECK(what.find(", step ") != std::string::npos);
+  // A density far out of its band is caught as well, with the liquid around it.
+  SphSystem sys2(s.sph);
+  sys2.start_at(rest);
+  sys2.set_motion(rest, later);
+  sys2.fluid().rho[11] = 0.5 * 1000.0;
+  what.clear();
+  try {
+    sys2.advance_to(later.t, [](const SphSystem&) {});
+  } catch (const slosh::TankModelError& e) {
+    what = e.what();
+  }
+  INFO(what);
+  CHECK(what.find("particle 11 ") != std::string::npos);
+  CHECK(what.find("density outside the allowed band") != std::string::npos);
+  CHECK(what.find("fluid fraction around it") != std::string::npos);
 }
