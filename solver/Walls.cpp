@@ -151,24 +151,20 @@ void RepulsiveBoundaryParticles::add_wall_forces(const ParticleArrays& fl, Parti
 // ------------------------------------------------------------ impermeability
 void keep_inside(const TankGeometry& g, ParticleArrays& f, int threads) {
   const long n = static_cast<long>(f.size());
+  // One coordinate between its two walls: mirrored back inside, the velocity into the wall dropped.
+  auto reflect = [](Real& x, Real& v, Real lo, Real hi) {
+    if (x <= lo) {
+      x = 2.0 * lo - x;
+      if (v < 0.0) v = 0.0;
+    } else if (x >= hi) {
+      x = 2.0 * hi - x;
+      if (v > 0.0) v = 0.0;
+    }
+  };
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (long i = 0; i < n; ++i) {
-    Real& y = f.y[i];
-    Real& z = f.z[i];
-    if (y <= g.y_left) {
-      y = 2.0 * g.y_left - y;
-      if (f.vy[i] < 0.0) f.vy[i] = 0.0;
-    } else if (y >= g.y_right) {
-      y = 2.0 * g.y_right - y;
-      if (f.vy[i] > 0.0) f.vy[i] = 0.0;
-    }
-    if (z <= g.z_bottom) {
-      z = 2.0 * g.z_bottom - z;
-      if (f.vz[i] < 0.0) f.vz[i] = 0.0;
-    } else if (z >= g.z_roof) {
-      z = 2.0 * g.z_roof - z;
-      if (f.vz[i] > 0.0) f.vz[i] = 0.0;
-    }
+    reflect(f.y[i], f.vy[i], g.y_left, g.y_right);
+    reflect(f.z[i], f.vz[i], g.z_bottom, g.z_roof);
   }
 }
 
