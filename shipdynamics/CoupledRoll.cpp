@@ -33,7 +33,7 @@ std::vector<Channel> CoupledRoll::channels() const {
                             {"M_damp_quadratic", "N m"},
                             {"M_wave", "N m"},
                             {"M_fl", "N m"}};
-  for (const Channel& t : tank_.channels()) c.push_back({"tank_" + t.name, t.unit, t.kind, t.reference, t.threshold});
+  for (const Channel& t : tank_.channels()) c.push_back(renamed(t, "tank_" + t.name));
   return c;
 }
 

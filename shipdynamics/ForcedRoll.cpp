@@ -45,7 +45,7 @@ ForcedRollResult run_forced_roll(TankModel& tank, const ForcedRollSettings& s) {
   const int n = tank.dof();
   std::vector<Channel> ch = {{"t", "s"}, {"theta", "rad"}, {"theta_dot", "rad/s"}, {"theta_ddot", "rad/s^2"},
                              {"moment", "N m"}};
-  for (const Channel& c : tank.channels()) ch.push_back({"tank_" + c.name, c.unit, c.kind, c.reference, c.threshold});
+  for (const Channel& c : tank.channels()) ch.push_back(renamed(c, "tank_" + c.name));
   r.history.declare(ch);
 
   const double T = 2.0 * M_PI / s.omega;

@@ -41,6 +41,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace slosh {
@@ -107,6 +108,13 @@ struct Channel {
   /// e.g. the wetted part of a pressure signal; 0 for other channels.
   double threshold = 0.0;
 };
+
+/// The channel under another name, its unit, kind, reference and threshold kept
+/// (the ship side files a tank's channels as "tank_<name>").
+inline Channel renamed(Channel c, std::string name) {
+  c.name = std::move(name);
+  return c;
+}
 
 /// Thrown by a tank whose state left the range where its model is valid
 /// (the multimodal validity guard, an SPH particle leaving the tank, ...).
