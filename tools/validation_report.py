@@ -44,12 +44,13 @@ def read_csv(path):
 
 
 def run_facts(job_dir):
-    facts = {}
+    """command.txt of a job (validation/run.sh) as key -> value, with wall_s and user_s parsed."""
     with open(os.path.join(job_dir, "command.txt")) as f:
-        for line in f:
-            key, _, value = line.partition(": ")
-            facts[key.strip()] = value.strip()
-    text = open(os.path.join(job_dir, "command.txt")).read()
+        text = f.read()
+    facts = {}
+    for line in text.splitlines():
+        key, _, value = line.partition(": ")
+        facts[key.strip()] = value.strip()
     m = re.search(r"wall ([0-9.]+) s, user ([0-9.]+) s", text)
     facts["wall_s"] = float(m.group(1)) if m else float("nan")
     facts["user_s"] = float(m.group(2)) if m else float("nan")
