@@ -6,6 +6,9 @@
 // step counting once, as in the peer benchmark).
 //
 //   sph_throughput SCENE.yaml [--duration S] [--threads N] [--walls NAME] [--density NAME] [--particles N]
+//                  [--evaluations-only K]
+// --evaluations-only K times K force evaluations of the initial state and
+// nothing else (a profiling aid for the pair loop; the state does not move).
 
 #include "shipdynamics/SceneSection.hpp"
 #include "solver/SphScene.hpp"
@@ -17,7 +20,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -29,16 +31,18 @@
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::cerr << "usage: sph_throughput SCENE.yaml [--duration S] [--threads N] [--walls NAME] [--density NAME]"
-                 " [--particles N]\n";
+                 " [--particles N] [--evaluations-only K]\n";
     return 2;
   }
   try {
     const std::string path = argv[1];
     YAML::Node root = YAML::LoadFile(path);
     double duration = 0;
+    int pair_loop_only = 0;
     for (int i = 2; i + 1 < argc; i += 2) {
       const std::string k = argv[i], v = argv[i + 1];
       if (k == "--duration") duration = std::atof(v.c_str());
+      else if (k == "--evaluations-only") pair_loop_only = std::atoi(v.c_str());
       else if (k == "--threads") root["tank"]["sph"]["threads"] = std::atoi(v.c_str());
       else if (k == "--walls") {
         root["tank"]["sph"]["walls"] = v;
@@ -91,6 +95,18 @@ int main(int argc, char** argv) {
     const std::size_t n_wall = const_cast<slosh::sph::SphSystem&>(s).boundary()
                                    ? const_cast<slosh::sph::SphSystem&>(s).boundary()->size()
                                    : 0;
+    if (pair_loop_only > 0) {
+      // The force evaluation alone, repeated on the initial state (no time
+      // step): for profiling the pair loop without the physics moving on.
+      auto& sm = const_cast<slosh::sph::SphSystem&>(s);
+      const auto t0 = std::chrono::steady_clock::now();
+      for (int i = 0; i < pair_loop_only; ++i) sm.evaluate(0.0);
+      const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::printf("particles, threads          %zu fluid + %zu wall, %d\n", n_fluid, n_wall, set.sph.threads);
+      std::printf("evaluations                 %d of the initial state\n", pair_loop_only);
+      std::printf("ns per particle evaluation  %.1f\n", 1e9 * w / (double(pair_loop_only) * n_fluid));
+      return 0;
+    }
     const auto ev0 = s.evaluations();
     const auto start = std::chrono::steady_clock::now();
     slosh::RollMotion a = motion(0.0);

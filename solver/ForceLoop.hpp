@@ -47,7 +47,7 @@ class ForceLoop final : public ForceModel {
     const Real hgy = s.rho0 / (s.sound_speed * s.sound_speed) * s.g.y;
     const Real hgz = s.rho0 / (s.sound_speed * s.sound_speed) * s.g.z;
     const bool need_w = s.xsph || s.tensile, xsph = s.xsph, tensile = s.tensile;
-    const TensileForm tform = s.tensile_form;
+    const TensileWeights tw = tensile_weights(tensile, s.tensile_form);
     const Real xsph_k = s.xsph ? 2.0 * s.xsph_eps : 0.0;
     const Real* Y = src.y.data();
     const Real* Z = src.z.data();
@@ -141,8 +141,7 @@ class ForceLoop final : public ForceModel {
             Real w = 0;
             if constexpr (kW) {
               w = kernel_.W(r);
-              const Real R = tensile_pair_term(tform, ta, TEN[b], pa, POR[b], w * inv_wdx);
-              pterm += tensile ? R : 0.0;  // a select, not a branch: the loop stays vectorisable
+              pterm += tensile_pair_term(tw, ta, TEN[b], pa, POR[b], w * inv_wdx);  // 0 when off
             }
             const Real c = pterm * F;
             // Density diffusion (zero when off: diff_k = 0 adds exact zeros, no branch).
@@ -210,7 +209,7 @@ class ForceLoop final : public ForceModel {
             sig = sg > sig ? sg : sig;
             const bool boundary_partner = (fa ? kb : ka) == SourceKind::Boundary;
             Real pterm = pa + POR[b];
-            if (tensile) pterm += tensile_pair_term(tform, ta, TEN[b], pa, POR[b], kernel_.W(r) * inv_wdx);
+            if (tensile) pterm += tensile_pair_term(tw, ta, TEN[b], pa, POR[b], kernel_.W(r) * inv_wdx);
             const Real c = pterm * F;
             PairSums& t = ACC[slot(b)];
             if (fa) {

@@ -23,26 +23,24 @@ class CubicSplineKernel {
   explicit CubicSplineKernel(Real h) : h_(h), inv_h_(1.0 / h), s_(10.0 / (7.0 * kPi * h * h)) {}
   Real h() const { return h_; }
   Real support() const { return support_factor * h_; }
+  // Both pieces are computed and one selected (no branches), so that the
+  // pair loop vectorises; the piece not selected may be infinite, unused.
   Real W(Real r) const {
     const Real q = r * inv_h_;
-    if (q < 1.0) return s_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-    if (q < 2.0) {
-      const Real t = 2.0 - q;
-      return s_ * 0.25 * t * t * t;
-    }
-    return 0.0;
+    const Real t = 2.0 - q;
+    const Real inner = s_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    const Real outer = s_ * 0.25 * t * t * t;
+    return q < 1.0 ? inner : (q < 2.0 ? outer : 0.0);
   }
   // dW/dq = s (-3 q + 2.25 q^2) for q < 1, -0.75 s (2 - q)^2 for 1 <= q < 2;
   // F = dW/dq / (h^2 q).
   Real F(Real r) const {
     const Real q = r * inv_h_;
     const Real c = s_ * inv_h_ * inv_h_;
-    if (q < 1.0) return c * (-3.0 + 2.25 * q);
-    if (q < 2.0) {
-      const Real t = 2.0 - q;
-      return -0.75 * c * t * t / q;
-    }
-    return 0.0;
+    const Real t = 2.0 - q;
+    const Real inner = c * (-3.0 + 2.25 * q);
+    const Real outer = -0.75 * c * t * t / q;
+    return q < 1.0 ? inner : (q < 2.0 ? outer : 0.0);
   }
 
  private:

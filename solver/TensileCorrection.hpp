@@ -40,13 +40,27 @@ inline Real tensile_particle_term(TensileForm form, Real coefficient, Real p, Re
   return p < 0.0 ? -coefficient * p * inv_rho2 : 0.0;
 }
 
+/// The form as two weights, 0 or 1 (both 0: no correction). The pair term
+/// blends the two forms with them instead of choosing by the form, because
+/// a choice on a loop-invariant flag keeps GCC from vectorising the pair
+/// loop, while a multiply by an invariant weight does not.
+struct TensileWeights {
+  Real simplified = 0, monaghan = 0;
+};
+inline TensileWeights tensile_weights(bool on, TensileForm form) {
+  if (!on) return {};
+  return form == TensileForm::Simplified ? TensileWeights{1, 0} : TensileWeights{0, 1};
+}
+
 /// R_ab from the particle terms, the signs of the pressures (P/rho^2 of a and b) and f = W_ab / W(dx).
-/// Both forms are computed and one selected (no branches), so that the pair loop vectorises.
-inline Real tensile_pair_term(TensileForm form, Real ta, Real tb, Real por_a, Real por_b, Real f) {
-  const Real simplified = ((por_a < 0.0) | (por_b < 0.0)) ? ta + tb : 0.0;
+/// Branch-free (the gate is a select on the pair's own values), so that the pair loop vectorises.
+inline Real tensile_pair_term(TensileWeights wt, Real ta, Real tb, Real por_a, Real por_b, Real f) {
+  const Real gate = ((por_a < 0.0) | (por_b < 0.0)) ? 1.0 : 0.0;
   const Real f2 = f * f;
-  const Real monaghan = (ta + tb) * f2 * f2;
-  return form == TensileForm::Simplified ? simplified : monaghan;
+  return (ta + tb) * (wt.simplified * gate + wt.monaghan * f2 * f2);
+}
+inline Real tensile_pair_term(TensileForm form, Real ta, Real tb, Real por_a, Real por_b, Real f) {
+  return tensile_pair_term(tensile_weights(true, form), ta, tb, por_a, por_b, f);
 }
 
 }  // namespace slosh::sph
