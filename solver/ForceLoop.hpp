@@ -37,8 +37,12 @@ class ForceLoop final : public ForceModel {
   Real W(Real r) const override { return kernel_.W(r); }
 
   void evaluate(const SourceParticles& src, const CellList& cells, const PairSettings& s,
-                ParticleRates& rates, BoundaryRates& brates) const override {
+                ParticleRates& rates, BoundaryRates& brates, bool same_positions) const override {
     const std::size_t n = src.size();
+    // The partner lists of the last call still hold when the sources have not
+    // moved (the corrector of the predictor-corrector scheme): reuse them and
+    // skip the neighbour search.
+    const bool reuse = same_positions && lists_n_ == n;
     const Real supp2 = kernel_.support() * kernel_.support();
     const Real inv_wdx = 1.0 / kernel_.W(s.dx);
     const Real eta2 = 0.01 * s.h * s.h;
@@ -96,6 +100,8 @@ class ForceLoop final : public ForceModel {
 #pragma omp parallel for schedule(static, 1) num_threads(s.threads)
     for (int blk = 0; blk < bands; ++blk) {
       const std::size_t a0 = band_begin[blk], a1 = band_begin[blk + 1];
+      PartnerLists& L = lists_[blk];
+      if (!reuse) L.clear(a1 - a0);
       Real sig = 0;
       // Partners b > a within the support: fluid partners of a fluid particle
       // (`fluid_list`), and the mixed fluid-wall pairs (`wall_list`); wall-wall
@@ -115,6 +121,7 @@ class ForceLoop final : public ForceModel {
         int nf = 0, nw = 0;
         // The partner's slot: its own band, or the halo.
         auto slot = [&](std::size_t b) { return b < a1 ? b : b + n; };
+        const std::size_t la = a - a0;  // a's entry in the band's partner lists
 
         // Fluid-fluid pairs. First the pair terms into local arrays, in a loop
         // without branches or stores to shared memory, which the compiler
@@ -122,11 +129,11 @@ class ForceLoop final : public ForceModel {
         // scatter to the partners, scalar.
         // with_w: std::true_type where XSPH or the tensile correction need W
         // (scene options), so that the common case computes no W at all.
-        auto fluid_pairs = [&](auto with_w) __attribute__((always_inline)) {
+        auto fluid_pairs = [&](auto with_w, const std::uint32_t* list, int count) __attribute__((always_inline)) {
           constexpr bool kW = decltype(with_w)::value;
           Real s_ay = 0, s_az = 0, s_drho = 0, s_xy = 0, s_xz = 0;
-          for (int k = 0; k < nf; ++k) {
-            const std::size_t b = fluid_list[k];
+          for (int k = 0; k < count; ++k) {
+            const std::size_t b = list[k];
             const Real dy = ya - Y[b], dz = za - Z[b];
             const Real r2 = dy * dy + dz * dz;
             const Real r = std::sqrt(r2);
@@ -162,8 +169,8 @@ class ForceLoop final : public ForceModel {
               pxz[k] = cx * ma * dvz;
             }
           }
-          for (int k = 0; k < nf; ++k) {
-            PairSums& t = ACC[slot(fluid_list[k])];
+          for (int k = 0; k < count; ++k) {
+            PairSums& t = ACC[slot(list[k])];
             t.ay += pay[k];
             t.az += paz[k];
             t.drho += pdrho[k];
@@ -171,8 +178,8 @@ class ForceLoop final : public ForceModel {
             sig = psig[k] > sig ? psig[k] : sig;
           }
           if (xsph)
-            for (int k = 0; k < nf; ++k) {
-              Vec2& t = AX[slot(fluid_list[k])];
+            for (int k = 0; k < count; ++k) {
+              Vec2& t = AX[slot(list[k])];
               t.y += pxy[k];
               t.z += pxz[k];
             }
@@ -181,21 +188,20 @@ class ForceLoop final : public ForceModel {
           drho += s_drho;
           xy += s_xy;
           xz += s_xz;
-          nf = 0;
         };
-        auto fluid_flush = [&]() __attribute__((always_inline)) {
+        auto fluid_run = [&](const std::uint32_t* list, int count) __attribute__((always_inline)) {
           if (need_w)
-            fluid_pairs(std::true_type{});
+            fluid_pairs(std::true_type{}, list, count);
           else
-            fluid_pairs(std::false_type{});
+            fluid_pairs(std::false_type{}, list, count);
         };
 
         // Fluid with a ghost or a boundary particle (either may be a): pressure
         // and continuity for the fluid particle; a boundary particle integrates
         // its density. No viscosity (free-slip walls), no diffusion, no XSPH.
-        auto wall_pairs = [&]() __attribute__((always_inline)) {
-          for (int k = 0; k < nw; ++k) {
-            const std::size_t b = wall_list[k];
+        auto wall_run = [&](const std::uint32_t* list, int count) __attribute__((always_inline)) {
+          for (int k = 0; k < count; ++k) {
+            const std::size_t b = list[k];
             const SourceKind kb = KIND[b];
             const Real dy = ya - Y[b], dz = za - Z[b];
             const Real r2 = dy * dy + dz * dz;
@@ -224,39 +230,67 @@ class ForceLoop final : public ForceModel {
               if (boundary_partner) drho += mb * cont;
             }
           }
+        };
+        // While searching: evaluate the partners found, and keep them.
+        auto fluid_flush = [&]() __attribute__((always_inline)) {
+          fluid_run(fluid_list, nf);
+          L.fluid.insert(L.fluid.end(), fluid_list, fluid_list + nf);
+          nf = 0;
+        };
+        auto wall_pairs = [&]() __attribute__((always_inline)) {
+          wall_run(wall_list, nw);
+          L.wall.insert(L.wall.end(), wall_list, wall_list + nw);
           nw = 0;
         };
 
-        // Collect the partners b > a within the support, in cell order (rows
-        // below the particle's own hold only b < a), a row at a time in pieces
-        // that fit the lists.
-        for (int row = std::max(cz0, cells.cell_z(za)); row <= cz1; ++row) {
-          std::size_t b = std::max(cells.row_begin(cy0, row), a + 1);
-          const std::size_t e = cells.row_end(cy1, row);
-          while (b < e) {
-            const std::size_t room = static_cast<std::size_t>(kChunk - std::max(nf, nw));
-            if (room == 0) {
-              fluid_flush();
-              wall_pairs();
-              continue;
+        if (reuse) {
+          // The kept lists, in pieces of at most kChunk (those of the search
+          // unless a particle had more than kChunk partners of one kind).
+          const std::uint32_t* fl = L.fluid.data() + L.fluid_begin[la];
+          const int cf = static_cast<int>(L.fluid_begin[la + 1] - L.fluid_begin[la]);
+          for (int k = 0; k < cf; k += kChunk) fluid_run(fl + k, std::min(kChunk, cf - k));
+          const std::uint32_t* wl = L.wall.data() + L.wall_begin[la];
+          const int cw = static_cast<int>(L.wall_begin[la + 1] - L.wall_begin[la]);
+          for (int k = 0; k < cw; k += kChunk) wall_run(wl + k, std::min(kChunk, cw - k));
+        } else {
+          L.fluid_begin[la] = static_cast<std::uint32_t>(L.fluid.size());
+          L.wall_begin[la] = static_cast<std::uint32_t>(L.wall.size());
+          // Collect the partners b > a within the support, in cell order (rows
+          // below the particle's own hold only b < a), a row at a time in pieces
+          // that fit the lists.
+          for (int row = std::max(cz0, cells.cell_z(za)); row <= cz1; ++row) {
+            std::size_t b = std::max(cells.row_begin(cy0, row), a + 1);
+            const std::size_t e = cells.row_end(cy1, row);
+            while (b < e) {
+              const std::size_t room = static_cast<std::size_t>(kChunk - std::max(nf, nw));
+              if (room == 0) {
+                fluid_flush();
+                wall_pairs();
+                continue;
+              }
+              const std::size_t stop = std::min(e, b + room);
+              if (fa)
+                collect_for_fluid(Y, Z, KIND, b, stop, ya, za, supp2, fluid_list, nf, wall_list, nw);
+              else
+                collect_for_wall(Y, Z, KIND, b, stop, ya, za, supp2, wall_list, nw);
+              b = stop;
             }
-            const std::size_t stop = std::min(e, b + room);
-            if (fa)
-              collect_for_fluid(Y, Z, KIND, b, stop, ya, za, supp2, fluid_list, nf, wall_list, nw);
-            else
-              collect_for_wall(Y, Z, KIND, b, stop, ya, za, supp2, wall_list, nw);
-            b = stop;
           }
+          fluid_flush();
+          wall_pairs();
         }
-        fluid_flush();
-        wall_pairs();
         ACC[a].ay += ay;
         ACC[a].az += az;
         ACC[a].drho += drho;
         if (xsph) AX[a].y += xy, AX[a].z += xz;
       }
+      if (!reuse) {
+        L.fluid_begin[a1 - a0] = static_cast<std::uint32_t>(L.fluid.size());
+        L.wall_begin[a1 - a0] = static_cast<std::uint32_t>(L.wall.size());
+      }
       band_sigma[blk] = sig;
     }
+    lists_n_ = n;
     // Halos into the next band's first rows (disjoint ranges, fixed order: own sums, then halo).
     for (int blk = 0; blk + 1 < bands; ++blk)
       for (std::size_t a = band_begin[blk + 1]; a < halo_end[blk]; ++a) {
@@ -450,11 +484,25 @@ class ForceLoop final : public ForceModel {
       if (!xsph.empty()) std::fill(xsph.begin() + static_cast<long>(a), xsph.begin() + static_cast<long>(b), Vec2{});
     }
   };
+  // Partners of each source of a band, in the order the search met them:
+  // fluid partners of source a0 + k in fluid[fluid_begin[k], fluid_begin[k + 1]),
+  // wall partners likewise. The capacity is kept from call to call.
+  struct PartnerLists {
+    std::vector<std::uint32_t> fluid, wall, fluid_begin, wall_begin;
+    void clear(std::size_t sources) {
+      fluid.clear();
+      wall.clear();
+      fluid_begin.resize(sources + 1);
+      wall_begin.resize(sources + 1);
+    }
+  };
   static constexpr int kBlocks = 4;  // fixed: the sums must not depend on the thread count
   static constexpr int kChunk = 256;
   Kernel kernel_;
   Viscosity visc_;
   mutable Accumulator acc_;  // [0, n): own sums (a band writes its own rows), [n, 2n): halos
+  mutable PartnerLists lists_[kBlocks];
+  mutable std::size_t lists_n_ = 0;  // the source count the lists were made for (0: none)
 };
 
 }  // namespace slosh::sph

@@ -46,9 +46,12 @@ class ForceModel {
   /// Pair sums over the cell-sorted sources: for every fluid source fills
   /// fy, fz (pair forces per unit mass), drho, uy/uz (XSPH correction only:
   /// the caller adds v) of `rates`, indexed by fluid index, and rates.sigma_max;
-  /// for every boundary source fills brates.drho.
+  /// for every boundary source fills brates.drho. same_positions: the sources
+  /// are, in the same order, where they were at the previous call (only their
+  /// velocities, densities and pressures changed), so the neighbours found
+  /// then may be reused.
   virtual void evaluate(const SourceParticles& sorted, const CellList& cells, const PairSettings& s,
-                        ParticleRates& rates, BoundaryRates& brates) const = 0;
+                        ParticleRates& rates, BoundaryRates& brates, bool same_positions) const = 0;
 
   /// MLS density re-initialisation (sph.md, Colagrossi & Landrini 2003) of
   /// every fluid particle into rho_out (by fluid index); Shepard, then the

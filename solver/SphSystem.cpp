@@ -121,14 +121,23 @@ void SphSystem::evaluate(Real t) {
   src_.append_fluid(fluid_.size(), fluid_.y.data(), fluid_.z.data(), fluid_.vy.data(), fluid_.vz.data(),
                     fluid_.rho.data(), p_.data(), fluid_.mass);
   walls_->add_sources(fluid_, p_, frame_, eos_, src_);
-  cells_.build(src_.y.data(), src_.z.data(), src_.size());
+  // Between the predictor and the corrector the particles do not move: keep
+  // the cell order and let the force model reuse its neighbour lists.
+  const bool same_positions = evaluations_ > 0 && src_.size() == cells_.order().size() &&
+                              fluid_.y == eval_y_ && fluid_.z == eval_z_;
+  if (!same_positions) {
+    cells_.build(src_.y.data(), src_.z.data(), src_.size());
+    eval_y_ = fluid_.y;
+    eval_z_ = fluid_.z;
+    ++searches_;
+  }
   sorted_.gather(src_, cells_.order());
   sorted_.finalize(pair_.tensile_form, !set_.tensile_correction ? 0.0
                                        : pair_.tensile_form == TensileForm::Monaghan ? set_.tensile_eps
                                                                                       : set_.tensile_zeta);
 
   pair_.g = frame_.g;
-  force_->evaluate(sorted_, cells_, pair_, rates_, brates_);
+  force_->evaluate(sorted_, cells_, pair_, rates_, brates_, same_positions);
   walls_->add_wall_forces(fluid_, rates_, threads);
 
   // Body forces of the tank frame; the moving velocity (v, or v plus the XSPH correction).

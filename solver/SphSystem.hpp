@@ -58,6 +58,8 @@ class SphSystem {
   Real time() const { return t_; }
   long steps() const { return steps_; }
   std::int64_t evaluations() const { return evaluations_; }
+  /// Evaluations that searched for neighbours (the others reused the last search: particles unmoved).
+  std::int64_t neighbour_searches() const { return searches_; }
   const FrameState& frame() const { return frame_; }
   const ForceModel& force_model() const { return *force_; }
   const Integrator& integrator() const { return *integrator_; }
@@ -131,6 +133,7 @@ class SphSystem {
   SourceParticles src_, sorted_;
   CellList cells_;
   CellList sort_cells_;  // for resort_by_cell (cells_ stays that of the last evaluation)
+  std::vector<Real> eval_y_, eval_z_;  // fluid positions at the last neighbour search
   std::vector<std::size_t> perm_;
   std::vector<Real> scratch_;
 
@@ -138,7 +141,7 @@ class SphSystem {
   FrameState frame_;
   Real t_ = 0;
   long steps_ = 0;
-  std::int64_t evaluations_ = 0;
+  std::int64_t evaluations_ = 0, searches_ = 0;
 };
 
 }  // namespace slosh::sph

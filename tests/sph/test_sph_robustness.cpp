@@ -75,6 +75,50 @@ TEST_CASE("SPH results are bitwise identical on 1 and 2 threads", "[sph][threads
   CHECK(std::memcmp(&f1, &f2, sizeof f1) == 0);
 }
 
+// The predictor-corrector's second evaluation of a step finds the particles
+// where the first left them, so it reuses the neighbour lists; the pair sums
+// must be those of a fresh search, bit for bit (ghost walls, and boundary
+// particles whose own partner lists are kept too).
+TEST_CASE("SPH neighbour lists reused while the particles stand still give the sums of a fresh search",
+          "[sph][threads]") {
+  for (const std::string walls : {"ghost", "dynamic"}) {
+    SECTION(walls) {
+      SphTank tank(sphtest::settings_from_yaml(
+          "tank: {breadth: 0.4, length: 1.0, height: 0.2, depth: 0.06, bottom_z: 0.0,\n"
+          "  sph: {kernel: cubic, walls: " + walls + ", particles: 300, integrator: predictor-corrector,\n"
+          "        xsph: true, tensile_correction: true, sound_speed: 20, alpha: 0.05}}\n"));
+      shake(tank, 2);  // a disordered, moving state
+      SphSystem& s = const_cast<SphSystem&>(tank.system());
+      // Two evaluations per step, and the second of each reused the first's search.
+      CHECK(s.neighbour_searches() < s.evaluations());
+      CHECK(s.neighbour_searches() >= s.steps());
+      const double t = s.time();
+      // A fresh search at these positions: move one particle and back.
+      const double y0 = s.fluid().y[0];
+      s.fluid().y[0] = y0 + 1e-7;
+      s.evaluate(t);
+      s.fluid().y[0] = y0;
+      const auto searches = s.neighbour_searches();
+      s.evaluate(t);
+      REQUIRE(s.neighbour_searches() == searches + 1);
+      const ParticleRates fresh = s.rates();
+      const std::vector<Real> fresh_b = s.boundary_rates().drho;
+      s.evaluate(t);  // unmoved: reuses the lists
+      REQUIRE(s.neighbour_searches() == searches + 1);
+      const ParticleRates& reused = s.rates();
+      const std::size_t bytes = s.fluid().size() * sizeof(double);
+      CHECK(std::memcmp(fresh.ay.data(), reused.ay.data(), bytes) == 0);
+      CHECK(std::memcmp(fresh.az.data(), reused.az.data(), bytes) == 0);
+      CHECK(std::memcmp(fresh.drho.data(), reused.drho.data(), bytes) == 0);
+      CHECK(std::memcmp(fresh.uy.data(), reused.uy.data(), bytes) == 0);
+      CHECK(std::memcmp(fresh.uz.data(), reused.uz.data(), bytes) == 0);
+      CHECK(fresh.sigma_max == reused.sigma_max);
+      CHECK(fresh_b == s.boundary_rates().drho);
+      CHECK(fresh.sigma_max > 0.0);
+    }
+  }
+}
+
 // A bad number is caught where it arises: the run stops with a TankModelError
 // that names the particle, the time and the step, and what was wrong.
 TEST_CASE("SPH stops on a bad number and names the particle with its time and step", "[sph]") {
