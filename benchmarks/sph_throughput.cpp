@@ -127,10 +127,12 @@ int main(int argc, char** argv) {
                 set.sph.courant);
     std::printf("fluid + wall particles     %zu + %zu\n", n_fluid, n_wall);
     std::printf("threads                    %d\n", set.sph.threads);
+    std::printf("pair loop build            %s\n", s.force_model().instruction_set().c_str());
     std::printf("build flags                %s\n", SLOSH_BUILD_FLAGS);
     std::printf("simulated time             %.6g s\n", duration);
     std::printf("steps                      %ld\n", s.steps());
     std::printf("force evaluations          %.0f\n", evals);
+    std::printf("neighbour searches         %lld\n", static_cast<long long>(s.neighbour_searches()));
     std::printf("wall time                  %.3f s\n", wall);
     std::printf("processor time (all thr.)  %.3f s (includes set-up)\n", cpu);
     std::printf("wall s per simulated s     %.3f\n", wall / duration);

@@ -22,16 +22,36 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <string>
 #include <type_traits>
+
+// x86-64 with GCC or Clang: the pair loop comes in a second, AVX2 build too.
+#if defined(__x86_64__) && defined(__GNUC__)
+#define SLOSH_SPH_AVX2 1
+#endif
 
 namespace slosh::sph {
 
 template <class Kernel, class Viscosity>
 class ForceLoop final : public ForceModel {
+  struct PairSums;
+  // What a band of one evaluation needs (set up once per evaluation).
+  struct Sweep {
+    const SourceParticles& src;
+    const CellList& cells;
+    const PairSettings& s;
+    std::size_t n;                  // sources
+    bool reuse;                     // run over the kept partner lists
+    const std::size_t* band_begin;  // first source of each band, and n
+    PairSums* acc;                  // [0, n) own sums, [n, 2n) halos
+    Vec2* ax;                       // XSPH sums, or null
+  };
  public:
-  ForceLoop(Kernel k, Viscosity v) : kernel_(k), visc_(v) {}
+  ForceLoop(Kernel k, Viscosity v) : kernel_(k), visc_(v), avx2_(cpu_has_avx2()) {}
 
   std::string kernel_name() const override { return Kernel::name; }
+  std::string instruction_set() const override { return avx2_ ? "avx2+fma" : "baseline"; }
   std::string viscosity_name() const override { return Viscosity::name; }
   Real support() const override { return kernel_.support(); }
   Real W(Real r) const override { return kernel_.W(r); }
@@ -43,25 +63,7 @@ class ForceLoop final : public ForceModel {
     // moved (the corrector of the predictor-corrector scheme): reuse them and
     // skip the neighbour search.
     const bool reuse = same_positions && lists_n_ == n;
-    const Real supp2 = kernel_.support() * kernel_.support();
-    const Real inv_wdx = 1.0 / kernel_.W(s.dx);
-    const Real eta2 = 0.01 * s.h * s.h;
-    const Real diff_k = 2.0 * s.delta * s.h * s.sound_speed;
-    // rho^H_a - rho^H_b = (rho0 / c_s^2) g . r_ab: the hydrostatic density difference (linearised EOS).
-    const Real hgy = s.rho0 / (s.sound_speed * s.sound_speed) * s.g.y;
-    const Real hgz = s.rho0 / (s.sound_speed * s.sound_speed) * s.g.z;
-    const bool need_w = s.xsph || s.tensile, xsph = s.xsph, tensile = s.tensile;
-    const TensileWeights tw = tensile_weights(tensile, s.tensile_form);
-    const Real xsph_k = s.xsph ? 2.0 * s.xsph_eps : 0.0;
-    const Real* Y = src.y.data();
-    const Real* Z = src.z.data();
-    const Real* VY = src.vy.data();
-    const Real* VZ = src.vz.data();
-    const Real* RHO = src.rho.data();
-    const Real* IRHO = src.inv_rho.data();
-    const Real* POR = src.p_over_rho2.data();
-    const Real* TEN = src.tensile.data();
-    const Real* M = src.m.data();
+    const bool xsph = s.xsph;
     const SourceKind* KIND = src.kind.data();
 
     // A band's pairs reach at most `reach` rows into the next band: those
@@ -97,199 +99,14 @@ class ForceLoop final : public ForceModel {
     // fluid particle, so each band keeps its own maximum (a max is exact and
     // order-free: the same result for any band split or thread count).
     Real band_sigma[kBlocks] = {};
+    const Sweep c{src, cells, s, n, reuse, band_begin, ACC, AX};
 #pragma omp parallel for schedule(static, 1) num_threads(s.threads)
-    for (int blk = 0; blk < bands; ++blk) {
-      const std::size_t a0 = band_begin[blk], a1 = band_begin[blk + 1];
-      PartnerLists& L = lists_[blk];
-      if (!reuse) L.clear(a1 - a0);
-      Real sig = 0;
-      // Partners b > a within the support: fluid partners of a fluid particle
-      // (`fluid_list`), and the mixed fluid-wall pairs (`wall_list`); wall-wall
-      // pairs do nothing and are dropped. Two lists so that the fluid-fluid
-      // pass, nearly all the work, has no branch on the particle kinds.
-      std::uint32_t fluid_list[kChunk], wall_list[kChunk];
-      // Per-pair results of the fluid-fluid pass, for the partner's scatter.
-      alignas(16) Real pay[kChunk], paz[kChunk], pdrho[kChunk], psig[kChunk], pxy[kChunk], pxz[kChunk];
-      for (std::size_t a = a0; a < a1; ++a) {
-        const SourceKind ka = KIND[a];
-        const bool fa = ka == SourceKind::Fluid;
-        const Real ya = Y[a], za = Z[a], vya = VY[a], vza = VZ[a];
-        const Real rhoa = RHO[a], pa = POR[a], ta = TEN[a], ma = M[a], irhoa = IRHO[a];
-        int cy0, cy1, cz0, cz1;
-        cells.stencil(ya, za, cy0, cy1, cz0, cz1);
-        Real ay = 0, az = 0, drho = 0, xy = 0, xz = 0;
-        int nf = 0, nw = 0;
-        // The partner's slot: its own band, or the halo.
-        auto slot = [&](std::size_t b) { return b < a1 ? b : b + n; };
-        const std::size_t la = a - a0;  // a's entry in the band's partner lists
-
-        // Fluid-fluid pairs. First the pair terms into local arrays, in a loop
-        // without branches or stores to shared memory, which the compiler
-        // vectorises (2 pairs per SSE2 square root and division); then the
-        // scatter to the partners, scalar.
-        // with_w: std::true_type where XSPH or the tensile correction need W
-        // (scene options), so that the common case computes no W at all.
-        auto fluid_pairs = [&](auto with_w, const std::uint32_t* list, int count) __attribute__((always_inline)) {
-          constexpr bool kW = decltype(with_w)::value;
-          Real s_ay = 0, s_az = 0, s_drho = 0, s_xy = 0, s_xz = 0;
-          for (int k = 0; k < count; ++k) {
-            const std::size_t b = list[k];
-            const Real dy = ya - Y[b], dz = za - Z[b];
-            const Real r2 = dy * dy + dz * dz;
-            const Real r = std::sqrt(r2);
-            const Real F = kernel_.F(r);
-            const Real dvy = vya - VY[b], dvz = vza - VZ[b];
-            const Real vr = dvy * dy + dvz * dz;
-            const Real mb = M[b], rhob = RHO[b];
-            const Real inv_r2e = 1.0 / (r2 + eta2);
-            const Real cont = vr * F;  // continuity: drho_a += m_b cont, drho_b += m_a cont
-            const Real sg = std::abs(vr) * inv_r2e;
-            Real pterm = pa + POR[b] + visc_.Pi(vr, inv_r2e, rhoa, rhob);
-            Real w = 0;
-            if constexpr (kW) {
-              w = kernel_.W(r);
-              pterm += tensile_pair_term(tw, ta, TEN[b], pa, POR[b], w * inv_wdx);  // 0 when off
-            }
-            const Real c = pterm * F;
-            // Density diffusion (zero when off: diff_k = 0 adds exact zeros, no branch).
-            const Real rhoT = (rhoa - rhob) - (hgy * dy + hgz * dz);
-            const Real d = diff_k * rhoT * r2 * F * inv_r2e;
-            s_drho += mb * cont + d * mb * IRHO[b];
-            s_ay -= mb * c * dy;
-            s_az -= mb * c * dz;
-            psig[k] = sg;
-            pdrho[k] = ma * cont - d * ma * irhoa;
-            pay[k] = ma * c * dy;
-            paz[k] = ma * c * dz;
-            if constexpr (kW) {
-              const Real cx = xsph_k * w / (rhoa + rhob);  // xsph_k = 0 when XSPH is off
-              s_xy -= cx * mb * dvy;
-              s_xz -= cx * mb * dvz;
-              pxy[k] = cx * ma * dvy;
-              pxz[k] = cx * ma * dvz;
-            }
-          }
-          for (int k = 0; k < count; ++k) {
-            PairSums& t = ACC[slot(list[k])];
-            t.ay += pay[k];
-            t.az += paz[k];
-            t.drho += pdrho[k];
-            // Scalar: with NaNs kept (no -ffinite-math-only) a max does not vectorise.
-            sig = psig[k] > sig ? psig[k] : sig;
-          }
-          if (xsph)
-            for (int k = 0; k < count; ++k) {
-              Vec2& t = AX[slot(list[k])];
-              t.y += pxy[k];
-              t.z += pxz[k];
-            }
-          ay += s_ay;
-          az += s_az;
-          drho += s_drho;
-          xy += s_xy;
-          xz += s_xz;
-        };
-        auto fluid_run = [&](const std::uint32_t* list, int count) __attribute__((always_inline)) {
-          if (need_w)
-            fluid_pairs(std::true_type{}, list, count);
-          else
-            fluid_pairs(std::false_type{}, list, count);
-        };
-
-        // Fluid with a ghost or a boundary particle (either may be a): pressure
-        // and continuity for the fluid particle; a boundary particle integrates
-        // its density. No viscosity (free-slip walls), no diffusion, no XSPH.
-        auto wall_run = [&](const std::uint32_t* list, int count) __attribute__((always_inline)) {
-          for (int k = 0; k < count; ++k) {
-            const std::size_t b = list[k];
-            const SourceKind kb = KIND[b];
-            const Real dy = ya - Y[b], dz = za - Z[b];
-            const Real r2 = dy * dy + dz * dz;
-            const Real r = std::sqrt(r2);
-            const Real F = kernel_.F(r);
-            const Real dvy = vya - VY[b], dvz = vza - VZ[b];
-            const Real vr = dvy * dy + dvz * dz;
-            const Real mb = M[b];
-            const Real cont = vr * F;
-            const Real sg = std::abs(vr) / (r2 + eta2);
-            sig = sg > sig ? sg : sig;
-            const bool boundary_partner = (fa ? kb : ka) == SourceKind::Boundary;
-            Real pterm = pa + POR[b];
-            if (tensile) pterm += tensile_pair_term(tw, ta, TEN[b], pa, POR[b], kernel_.W(r) * inv_wdx);
-            const Real c = pterm * F;
-            PairSums& t = ACC[slot(b)];
-            if (fa) {
-              drho += mb * cont;
-              ay -= mb * c * dy;
-              az -= mb * c * dz;
-              if (boundary_partner) t.drho += ma * cont;
-            } else {
-              t.drho += ma * cont;
-              t.ay += ma * c * dy;
-              t.az += ma * c * dz;
-              if (boundary_partner) drho += mb * cont;
-            }
-          }
-        };
-        // While searching: evaluate the partners found, and keep them.
-        auto fluid_flush = [&]() __attribute__((always_inline)) {
-          fluid_run(fluid_list, nf);
-          L.fluid.insert(L.fluid.end(), fluid_list, fluid_list + nf);
-          nf = 0;
-        };
-        auto wall_pairs = [&]() __attribute__((always_inline)) {
-          wall_run(wall_list, nw);
-          L.wall.insert(L.wall.end(), wall_list, wall_list + nw);
-          nw = 0;
-        };
-
-        if (reuse) {
-          // The kept lists, in pieces of at most kChunk (those of the search
-          // unless a particle had more than kChunk partners of one kind).
-          const std::uint32_t* fl = L.fluid.data() + L.fluid_begin[la];
-          const int cf = static_cast<int>(L.fluid_begin[la + 1] - L.fluid_begin[la]);
-          for (int k = 0; k < cf; k += kChunk) fluid_run(fl + k, std::min(kChunk, cf - k));
-          const std::uint32_t* wl = L.wall.data() + L.wall_begin[la];
-          const int cw = static_cast<int>(L.wall_begin[la + 1] - L.wall_begin[la]);
-          for (int k = 0; k < cw; k += kChunk) wall_run(wl + k, std::min(kChunk, cw - k));
-        } else {
-          L.fluid_begin[la] = static_cast<std::uint32_t>(L.fluid.size());
-          L.wall_begin[la] = static_cast<std::uint32_t>(L.wall.size());
-          // Collect the partners b > a within the support, in cell order (rows
-          // below the particle's own hold only b < a), a row at a time in pieces
-          // that fit the lists.
-          for (int row = std::max(cz0, cells.cell_z(za)); row <= cz1; ++row) {
-            std::size_t b = std::max(cells.row_begin(cy0, row), a + 1);
-            const std::size_t e = cells.row_end(cy1, row);
-            while (b < e) {
-              const std::size_t room = static_cast<std::size_t>(kChunk - std::max(nf, nw));
-              if (room == 0) {
-                fluid_flush();
-                wall_pairs();
-                continue;
-              }
-              const std::size_t stop = std::min(e, b + room);
-              if (fa)
-                collect_for_fluid(Y, Z, KIND, b, stop, ya, za, supp2, fluid_list, nf, wall_list, nw);
-              else
-                collect_for_wall(Y, Z, KIND, b, stop, ya, za, supp2, wall_list, nw);
-              b = stop;
-            }
-          }
-          fluid_flush();
-          wall_pairs();
-        }
-        ACC[a].ay += ay;
-        ACC[a].az += az;
-        ACC[a].drho += drho;
-        if (xsph) AX[a].y += xy, AX[a].z += xz;
-      }
-      if (!reuse) {
-        L.fluid_begin[a1 - a0] = static_cast<std::uint32_t>(L.fluid.size());
-        L.wall_begin[a1 - a0] = static_cast<std::uint32_t>(L.wall.size());
-      }
-      band_sigma[blk] = sig;
-    }
+    for (int blk = 0; blk < bands; ++blk)
+#ifdef SLOSH_SPH_AVX2
+      band_sigma[blk] = avx2_ ? sweep_band_avx2(c, blk) : sweep_band(c, blk);
+#else
+      band_sigma[blk] = sweep_band(c, blk);
+#endif
     lists_n_ = n;
     // Halos into the next band's first rows (disjoint ranges, fixed order: own sums, then halo).
     for (int blk = 0; blk + 1 < bands; ++blk)
@@ -318,6 +135,243 @@ class ForceLoop final : public ForceModel {
     }
   }
 
+ private:
+  // One band of the pair loop: the sources of rows [row_start[blk], row_start[blk + 1])
+  // with their partners above them. Returns the band's largest sigma (Courant).
+  // Its own function, rather than the body of the parallel loop, so that it
+  // can be compiled twice: for the baseline instruction set, and for AVX2.
+  __attribute__((always_inline)) inline Real sweep_band_impl(const Sweep& c, int blk) const {
+    const SourceParticles& src = c.src;
+    const CellList& cells = c.cells;
+    const PairSettings& s = c.s;
+    const std::size_t n = c.n;
+    const bool reuse = c.reuse;
+    const std::size_t* band_begin = c.band_begin;
+    PairSums* const ACC = c.acc;
+    Vec2* const AX = c.ax;
+    const Real supp2 = kernel_.support() * kernel_.support();
+    const Real inv_wdx = 1.0 / kernel_.W(s.dx);
+    const Real eta2 = 0.01 * s.h * s.h;
+    const Real diff_k = 2.0 * s.delta * s.h * s.sound_speed;
+    // rho^H_a - rho^H_b = (rho0 / c_s^2) g . r_ab: the hydrostatic density difference (linearised EOS).
+    const Real hgy = s.rho0 / (s.sound_speed * s.sound_speed) * s.g.y;
+    const Real hgz = s.rho0 / (s.sound_speed * s.sound_speed) * s.g.z;
+    const bool need_w = s.xsph || s.tensile, xsph = s.xsph, tensile = s.tensile;
+    const TensileWeights tw = tensile_weights(tensile, s.tensile_form);
+    const Real xsph_k = s.xsph ? 2.0 * s.xsph_eps : 0.0;
+    const Real* Y = src.y.data();
+    const Real* Z = src.z.data();
+    const Real* VY = src.vy.data();
+    const Real* VZ = src.vz.data();
+    const Real* RHO = src.rho.data();
+    const Real* IRHO = src.inv_rho.data();
+    const Real* POR = src.p_over_rho2.data();
+    const Real* TEN = src.tensile.data();
+    const Real* M = src.m.data();
+    const SourceKind* KIND = src.kind.data();
+    const std::size_t a0 = band_begin[blk], a1 = band_begin[blk + 1];
+    PartnerLists& L = lists_[blk];
+    if (!reuse) L.clear(a1 - a0);
+    Real sig = 0;
+    // Partners b > a within the support: fluid partners of a fluid particle
+    // (`fluid_list`), and the mixed fluid-wall pairs (`wall_list`); wall-wall
+    // pairs do nothing and are dropped. Two lists so that the fluid-fluid
+    // pass, nearly all the work, has no branch on the particle kinds.
+    std::uint32_t fluid_list[kChunk], wall_list[kChunk];
+    // Per-pair results of the fluid-fluid pass, for the partner's scatter.
+    alignas(16) Real pay[kChunk], paz[kChunk], pdrho[kChunk], psig[kChunk], pxy[kChunk], pxz[kChunk];
+    for (std::size_t a = a0; a < a1; ++a) {
+      const SourceKind ka = KIND[a];
+      const bool fa = ka == SourceKind::Fluid;
+      const Real ya = Y[a], za = Z[a], vya = VY[a], vza = VZ[a];
+      const Real rhoa = RHO[a], pa = POR[a], ta = TEN[a], ma = M[a], irhoa = IRHO[a];
+      int cy0, cy1, cz0, cz1;
+      cells.stencil(ya, za, cy0, cy1, cz0, cz1);
+      Real ay = 0, az = 0, drho = 0, xy = 0, xz = 0;
+      int nf = 0, nw = 0;
+      // The partner's slot: its own band, or the halo.
+      auto slot = [&](std::size_t b) { return b < a1 ? b : b + n; };
+      const std::size_t la = a - a0;  // a's entry in the band's partner lists
+
+      // Fluid-fluid pairs. First the pair terms into local arrays, in a loop
+      // without branches or stores to shared memory, which the compiler
+      // vectorises (2 pairs per SSE2 square root and division); then the
+      // scatter to the partners, scalar.
+      // with_w: std::true_type where XSPH or the tensile correction need W
+      // (scene options), so that the common case computes no W at all.
+      auto fluid_pairs = [&](auto with_w, const std::uint32_t* list, int count) __attribute__((always_inline)) {
+        constexpr bool kW = decltype(with_w)::value;
+        Real s_ay = 0, s_az = 0, s_drho = 0, s_xy = 0, s_xz = 0;
+        for (int k = 0; k < count; ++k) {
+          const std::size_t b = list[k];
+          const Real dy = ya - Y[b], dz = za - Z[b];
+          const Real r2 = dy * dy + dz * dz;
+          const Real r = std::sqrt(r2);
+          const Real F = kernel_.F(r);
+          const Real dvy = vya - VY[b], dvz = vza - VZ[b];
+          const Real vr = dvy * dy + dvz * dz;
+          const Real mb = M[b], rhob = RHO[b];
+          const Real inv_r2e = 1.0 / (r2 + eta2);
+          const Real cont = vr * F;  // continuity: drho_a += m_b cont, drho_b += m_a cont
+          const Real sg = std::abs(vr) * inv_r2e;
+          Real pterm = pa + POR[b] + visc_.Pi(vr, inv_r2e, rhoa, rhob);
+          Real w = 0;
+          if constexpr (kW) {
+            w = kernel_.W(r);
+            pterm += tensile_pair_term(tw, ta, TEN[b], pa, POR[b], w * inv_wdx);  // 0 when off
+          }
+          const Real c = pterm * F;
+          // Density diffusion (zero when off: diff_k = 0 adds exact zeros, no branch).
+          const Real rhoT = (rhoa - rhob) - (hgy * dy + hgz * dz);
+          const Real d = diff_k * rhoT * r2 * F * inv_r2e;
+          s_drho += mb * cont + d * mb * IRHO[b];
+          s_ay -= mb * c * dy;
+          s_az -= mb * c * dz;
+          psig[k] = sg;
+          pdrho[k] = ma * cont - d * ma * irhoa;
+          pay[k] = ma * c * dy;
+          paz[k] = ma * c * dz;
+          if constexpr (kW) {
+            const Real cx = xsph_k * w / (rhoa + rhob);  // xsph_k = 0 when XSPH is off
+            s_xy -= cx * mb * dvy;
+            s_xz -= cx * mb * dvz;
+            pxy[k] = cx * ma * dvy;
+            pxz[k] = cx * ma * dvz;
+          }
+        }
+        for (int k = 0; k < count; ++k) {
+          PairSums& t = ACC[slot(list[k])];
+          t.ay += pay[k];
+          t.az += paz[k];
+          t.drho += pdrho[k];
+          // Scalar: with NaNs kept (no -ffinite-math-only) a max does not vectorise.
+          sig = psig[k] > sig ? psig[k] : sig;
+        }
+        if (xsph)
+          for (int k = 0; k < count; ++k) {
+            Vec2& t = AX[slot(list[k])];
+            t.y += pxy[k];
+            t.z += pxz[k];
+          }
+        ay += s_ay;
+        az += s_az;
+        drho += s_drho;
+        xy += s_xy;
+        xz += s_xz;
+      };
+      auto fluid_run = [&](const std::uint32_t* list, int count) __attribute__((always_inline)) {
+        if (need_w)
+          fluid_pairs(std::true_type{}, list, count);
+        else
+          fluid_pairs(std::false_type{}, list, count);
+      };
+
+      // Fluid with a ghost or a boundary particle (either may be a): pressure
+      // and continuity for the fluid particle; a boundary particle integrates
+      // its density. No viscosity (free-slip walls), no diffusion, no XSPH.
+      auto wall_run = [&](const std::uint32_t* list, int count) __attribute__((always_inline)) {
+        for (int k = 0; k < count; ++k) {
+          const std::size_t b = list[k];
+          const SourceKind kb = KIND[b];
+          const Real dy = ya - Y[b], dz = za - Z[b];
+          const Real r2 = dy * dy + dz * dz;
+          const Real r = std::sqrt(r2);
+          const Real F = kernel_.F(r);
+          const Real dvy = vya - VY[b], dvz = vza - VZ[b];
+          const Real vr = dvy * dy + dvz * dz;
+          const Real mb = M[b];
+          const Real cont = vr * F;
+          const Real sg = std::abs(vr) / (r2 + eta2);
+          sig = sg > sig ? sg : sig;
+          const bool boundary_partner = (fa ? kb : ka) == SourceKind::Boundary;
+          Real pterm = pa + POR[b];
+          if (tensile) pterm += tensile_pair_term(tw, ta, TEN[b], pa, POR[b], kernel_.W(r) * inv_wdx);
+          const Real c = pterm * F;
+          PairSums& t = ACC[slot(b)];
+          if (fa) {
+            drho += mb * cont;
+            ay -= mb * c * dy;
+            az -= mb * c * dz;
+            if (boundary_partner) t.drho += ma * cont;
+          } else {
+            t.drho += ma * cont;
+            t.ay += ma * c * dy;
+            t.az += ma * c * dz;
+            if (boundary_partner) drho += mb * cont;
+          }
+        }
+      };
+      // While searching: evaluate the partners found, and keep them.
+      auto fluid_flush = [&]() __attribute__((always_inline)) {
+        fluid_run(fluid_list, nf);
+        L.fluid.insert(L.fluid.end(), fluid_list, fluid_list + nf);
+        nf = 0;
+      };
+      auto wall_pairs = [&]() __attribute__((always_inline)) {
+        wall_run(wall_list, nw);
+        L.wall.insert(L.wall.end(), wall_list, wall_list + nw);
+        nw = 0;
+      };
+
+      if (reuse) {
+        // The kept lists, in pieces of at most kChunk (those of the search
+        // unless a particle had more than kChunk partners of one kind).
+        const std::uint32_t* fl = L.fluid.data() + L.fluid_begin[la];
+        const int cf = static_cast<int>(L.fluid_begin[la + 1] - L.fluid_begin[la]);
+        for (int k = 0; k < cf; k += kChunk) fluid_run(fl + k, std::min(kChunk, cf - k));
+        const std::uint32_t* wl = L.wall.data() + L.wall_begin[la];
+        const int cw = static_cast<int>(L.wall_begin[la + 1] - L.wall_begin[la]);
+        for (int k = 0; k < cw; k += kChunk) wall_run(wl + k, std::min(kChunk, cw - k));
+      } else {
+        L.fluid_begin[la] = static_cast<std::uint32_t>(L.fluid.size());
+        L.wall_begin[la] = static_cast<std::uint32_t>(L.wall.size());
+        // Collect the partners b > a within the support, in cell order (rows
+        // below the particle's own hold only b < a), a row at a time in pieces
+        // that fit the lists.
+        for (int row = std::max(cz0, cells.cell_z(za)); row <= cz1; ++row) {
+          std::size_t b = std::max(cells.row_begin(cy0, row), a + 1);
+          const std::size_t e = cells.row_end(cy1, row);
+          while (b < e) {
+            const std::size_t room = static_cast<std::size_t>(kChunk - std::max(nf, nw));
+            if (room == 0) {
+              fluid_flush();
+              wall_pairs();
+              continue;
+            }
+            const std::size_t stop = std::min(e, b + room);
+            if (fa)
+              collect_for_fluid(Y, Z, KIND, b, stop, ya, za, supp2, fluid_list, nf, wall_list, nw);
+            else
+              collect_for_wall(Y, Z, KIND, b, stop, ya, za, supp2, wall_list, nw);
+            b = stop;
+          }
+        }
+        fluid_flush();
+        wall_pairs();
+      }
+      ACC[a].ay += ay;
+      ACC[a].az += az;
+      ACC[a].drho += drho;
+      if (xsph) AX[a].y += xy, AX[a].z += xz;
+    }
+    if (!reuse) {
+      L.fluid_begin[a1 - a0] = static_cast<std::uint32_t>(L.fluid.size());
+      L.wall_begin[a1 - a0] = static_cast<std::uint32_t>(L.wall.size());
+    }
+    return sig;
+  }
+  Real sweep_band(const Sweep& c, int blk) const { return sweep_band_impl(c, blk); }
+#ifdef SLOSH_SPH_AVX2
+  // The same band compiled for AVX2 and FMA (four pairs per instruction,
+  // hardware gathers), run where the processor has them (checked once, in the
+  // constructor): the build stays portable to any x86-64. Its sums differ
+  // from the baseline's in the last bits (other lane split, fused multiply-adds).
+  __attribute__((target("avx2,fma"))) Real sweep_band_avx2(const Sweep& c, int blk) const {
+    return sweep_band_impl(c, blk);
+  }
+#endif
+
+ public:
   void mls_density(const SourceParticles& src, const CellList& cells, int threads,
                    std::vector<Real>& rho_out) const override {
     const long n = static_cast<long>(src.size());
@@ -497,9 +551,21 @@ class ForceLoop final : public ForceModel {
     }
   };
   static constexpr int kBlocks = 4;  // fixed: the sums must not depend on the thread count
+
   static constexpr int kChunk = 256;
+  static bool cpu_has_avx2() {
+#ifdef SLOSH_SPH_AVX2
+    // SLOSH_SPH_BASELINE=1 forces the baseline build (to compare results
+    // bit for bit with a machine that has no AVX2).
+    if (const char* e = std::getenv("SLOSH_SPH_BASELINE"); e && *e && std::string(e) != "0") return false;
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#else
+    return false;
+#endif
+  }
   Kernel kernel_;
   Viscosity visc_;
+  bool avx2_;  // run the AVX2 build of the pair loop
   mutable Accumulator acc_;  // [0, n): own sums (a band writes its own rows), [n, 2n): halos
   mutable PartnerLists lists_[kBlocks];
   mutable std::size_t lists_n_ = 0;  // the source count the lists were made for (0: none)

@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <vector>
 #include <string>
@@ -117,6 +118,35 @@ TEST_CASE("SPH neighbour lists reused while the particles stand still give the s
       CHECK(fresh.sigma_max > 0.0);
     }
   }
+}
+
+// On a processor with AVX2 the pair loop runs its AVX2 build; both builds
+// must give the same sums to rounding (SLOSH_SPH_BASELINE=1 picks the baseline).
+TEST_CASE("SPH pair loop gives the same motion in its baseline and its AVX2 build, to rounding", "[sph]") {
+  setenv("SLOSH_SPH_BASELINE", "1", 1);
+  SphTank base(sphtest::settings_from_yaml(violent_tank(1)));
+  unsetenv("SLOSH_SPH_BASELINE");
+  SphTank fast(sphtest::settings_from_yaml(violent_tank(1)));
+  CHECK(base.system().force_model().instruction_set() == "baseline");
+  INFO("this processor runs the " << fast.system().force_model().instruction_set() << " build");
+  shake(base, 10);  // a quarter period, ramping up
+  shake(fast, 10);
+  const ParticleArrays& a = base.system().fluid();
+  const ParticleArrays& b = fast.system().fluid();
+  REQUIRE(a.size() == b.size());
+  double dr = 0, dv = 0, drho = 0, v_max = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    dr = std::max(dr, std::hypot(a.y[i] - b.y[i], a.z[i] - b.z[i]));
+    dv = std::max(dv, std::hypot(a.vy[i] - b.vy[i], a.vz[i] - b.vz[i]));
+    drho = std::max(drho, std::abs(a.rho[i] - b.rho[i]));
+    v_max = std::max(v_max, std::hypot(a.vy[i], a.vz[i]));
+  }
+  INFO("after " << base.system().steps() << " steps: positions within " << dr << " m, velocities within " << dv
+                << " m/s (max speed " << v_max << "), densities within " << drho << " kg/m^3");
+  CHECK(v_max > 0.01);  // it moved
+  CHECK(dr < 1e-9 * base.system().h());
+  CHECK(dv < 1e-8 * v_max);
+  CHECK(drho < 1e-8 * 1000.0);
 }
 
 // A bad number is caught where it arises: the run stops with a TankModelError
