@@ -86,13 +86,11 @@ class ForceLoop final : public ForceModel {
     // halo (written by the band below; the bands' halo ranges are disjoint).
     std::size_t band_begin[kBlocks + 1], halo_end[kBlocks];
     for (int blk = 0; blk <= bands; ++blk) band_begin[blk] = blk == bands ? n : cells.row_begin(0, row_start[blk]);
-    acc_.resize(2 * n, xsph);
-    acc_.zero(0, n);
     for (int blk = 0; blk < bands; ++blk) {
       const int last = std::min(nz - 1, row_start[blk + 1] + reach - 1);
       halo_end[blk] = blk + 1 < bands ? cells.row_end(ny - 1, last) : n;
-      acc_.zero(n + band_begin[blk + 1], n + halo_end[blk]);
     }
+    acc_.resize(2 * n, xsph);
     PairSums* const ACC = acc_.sums.data();
     Vec2* const AX = acc_.xsph.data();  // empty unless XSPH is on
     // The Courant condition needs only the largest sigma over all pairs with a
@@ -100,39 +98,51 @@ class ForceLoop final : public ForceModel {
     // order-free: the same result for any band split or thread count).
     Real band_sigma[kBlocks] = {};
     const Sweep c{src, cells, s, n, reuse, band_begin, ACC, AX};
-#pragma omp parallel for schedule(static, 1) num_threads(s.threads)
-    for (int blk = 0; blk < bands; ++blk)
+    // One parallel region, each thread with a contiguous run of bands in both
+    // loops, so that a band's sums stay in one core's cache from the zeroing
+    // to the rates (the band split, not the thread count, fixes every sum).
+#pragma omp parallel num_threads(s.threads)
+    {
+#pragma omp for schedule(static)
+      for (int blk = 0; blk < bands; ++blk) {
+        acc_.zero(band_begin[blk], band_begin[blk + 1]);
+        acc_.zero(n + band_begin[blk + 1], n + halo_end[blk]);
 #ifdef SLOSH_SPH_AVX2
-      band_sigma[blk] = avx2_ ? sweep_band_avx2(c, blk) : sweep_band(c, blk);
+        band_sigma[blk] = avx2_ ? sweep_band_avx2(c, blk) : sweep_band(c, blk);
 #else
-      band_sigma[blk] = sweep_band(c, blk);
+        band_sigma[blk] = sweep_band(c, blk);
 #endif
-    lists_n_ = n;
-    // Halos into the next band's first rows (disjoint ranges, fixed order: own sums, then halo).
-    for (int blk = 0; blk + 1 < bands; ++blk)
-      for (std::size_t a = band_begin[blk + 1]; a < halo_end[blk]; ++a) {
-        ACC[a].ay += ACC[n + a].ay, ACC[a].az += ACC[n + a].az, ACC[a].drho += ACC[n + a].drho;
-        if (xsph) AX[a].y += AX[n + a].y, AX[a].z += AX[n + a].z;
       }
+      // (barrier: every halo is complete)
+#pragma omp for schedule(static)
+      for (int blk = 0; blk < bands; ++blk) {
+        // The halo from the band below into this band's first rows (fixed
+        // order: own sums, then halo), then this band's rates.
+        if (blk > 0)
+          for (std::size_t a = band_begin[blk]; a < halo_end[blk - 1]; ++a) {
+            ACC[a].ay += ACC[n + a].ay, ACC[a].az += ACC[n + a].az, ACC[a].drho += ACC[n + a].drho;
+            if (xsph) AX[a].y += AX[n + a].y, AX[a].z += AX[n + a].z;
+          }
+        for (std::size_t a = band_begin[blk]; a < band_begin[blk + 1]; ++a) {
+          const SourceKind ka = KIND[a];
+          if (ka == SourceKind::Ghost) continue;
+          const PairSums& sum = ACC[a];
+          const std::size_t i = src.index[a];
+          if (ka == SourceKind::Boundary) {
+            brates.drho[i] = sum.drho;
+            continue;
+          }
+          rates.fy[i] = sum.ay;
+          rates.fz[i] = sum.az;
+          rates.drho[i] = sum.drho;
+          rates.uy[i] = xsph ? AX[a].y : 0.0;
+          rates.uz[i] = xsph ? AX[a].z : 0.0;
+        }
+      }
+    }
+    lists_n_ = n;
     rates.sigma_max = 0;
     for (int blk = 0; blk < bands; ++blk) rates.sigma_max = std::max(rates.sigma_max, band_sigma[blk]);
-    // Fixed-order reduction of the bands into the rates.
-#pragma omp parallel for schedule(static) num_threads(s.threads)
-    for (long a = 0; a < static_cast<long>(n); ++a) {
-      const SourceKind ka = KIND[a];
-      if (ka == SourceKind::Ghost) continue;
-      const PairSums& sum = ACC[a];
-      const std::size_t i = src.index[static_cast<std::size_t>(a)];
-      if (ka == SourceKind::Boundary) {
-        brates.drho[i] = sum.drho;
-        continue;
-      }
-      rates.fy[i] = sum.ay;
-      rates.fz[i] = sum.az;
-      rates.drho[i] = sum.drho;
-      rates.uy[i] = xsph ? AX[a].y : 0.0;
-      rates.uz[i] = xsph ? AX[a].z : 0.0;
-    }
   }
 
  private:
@@ -541,7 +551,7 @@ class ForceLoop final : public ForceModel {
   // Partners of each source of a band, in the order the search met them:
   // fluid partners of source a0 + k in fluid[fluid_begin[k], fluid_begin[k + 1]),
   // wall partners likewise. The capacity is kept from call to call.
-  struct PartnerLists {
+  struct alignas(64) PartnerLists {  // a cache line of its own: each band's thread appends to its lists
     std::vector<std::uint32_t> fluid, wall, fluid_begin, wall_begin;
     void clear(std::size_t sources) {
       fluid.clear();

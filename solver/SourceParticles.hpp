@@ -63,27 +63,18 @@ struct SourceParticles {
     kind.push_back(k);
     index.push_back(idx);
   }
-  /// Fills p_over_rho2, inv_rho and tensile from p and rho (coefficient 0: no correction).
-  void finalize(TensileForm form, Real tensile_coefficient) {
-    const std::size_t n = size();
-    p_over_rho2.resize(n);
-    inv_rho.resize(n);
-    tensile.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      inv_rho[i] = 1.0 / rho[i];
-      const Real r2 = inv_rho[i] * inv_rho[i];
-      p_over_rho2[i] = p[i] * r2;
-      tensile[i] = tensile_particle_term(form, tensile_coefficient, p[i], r2);
-    }
-  }
-  /// this = other permuted by order (this[k] = other[order[k]]), without the
-  /// pressure-derived fields: call finalize() on the result (cheaper than
-  /// computing them before and copying them).
-  void gather(const SourceParticles& o, const std::vector<std::size_t>& order) {
+  /// this = other permuted by order (this[k] = other[order[k]]), with the
+  /// pressure-derived fields p_over_rho2, inv_rho and tensile computed on the
+  /// way (coefficient 0: no tensile correction). Parallel with a static split
+  /// of k, so that each thread writes the contiguous part of the sorted
+  /// arrays that its bands of the pair loop then read (ForceLoop.hpp).
+  void gather(const SourceParticles& o, const std::vector<std::size_t>& order, TensileForm form,
+              Real tensile_coefficient, int threads) {
     const std::size_t n = order.size();
-    for (auto* v : {&y, &z, &vy, &vz, &rho, &p, &m}) v->resize(n);
+    for (auto* v : {&y, &z, &vy, &vz, &rho, &p, &m, &p_over_rho2, &inv_rho, &tensile}) v->resize(n);
     kind.resize(n);
     index.resize(n);
+#pragma omp parallel for schedule(static) num_threads(threads)
     for (std::size_t k = 0; k < n; ++k) {
       const std::size_t i = order[k];
       y[k] = o.y[i];
@@ -95,6 +86,10 @@ struct SourceParticles {
       m[k] = o.m[i];
       kind[k] = o.kind[i];
       index[k] = o.index[i];
+      inv_rho[k] = 1.0 / rho[k];
+      const Real r2 = inv_rho[k] * inv_rho[k];
+      p_over_rho2[k] = p[k] * r2;
+      tensile[k] = tensile_particle_term(form, tensile_coefficient, p[k], r2);
     }
   }
 };

@@ -131,10 +131,11 @@ void SphSystem::evaluate(Real t) {
     eval_z_ = fluid_.z;
     ++searches_;
   }
-  sorted_.gather(src_, cells_.order());
-  sorted_.finalize(pair_.tensile_form, !set_.tensile_correction ? 0.0
-                                       : pair_.tensile_form == TensileForm::Monaghan ? set_.tensile_eps
-                                                                                      : set_.tensile_zeta);
+  sorted_.gather(src_, cells_.order(), pair_.tensile_form,
+                 !set_.tensile_correction                      ? 0.0
+                 : pair_.tensile_form == TensileForm::Monaghan ? set_.tensile_eps
+                                                               : set_.tensile_zeta,
+                 threads);
 
   pair_.g = frame_.g;
   force_->evaluate(sorted_, cells_, pair_, rates_, brates_, same_positions);
