@@ -209,20 +209,17 @@ class ForceLoop final : public ForceModel {
       // scatter to the partners, scalar.
       // with_w: std::true_type where XSPH or the tensile correction need W
       // (scene options), so that the common case computes no W at all.
-      // The geometry of pair (a, b): r_ab, r^2, r, F(r), v_ab and v_ab . r_ab.
-      auto geometry = [&](std::size_t b) __attribute__((always_inline)) {
-        const Real dy = ya - Y[b], dz = za - Z[b];
-        const Real r2 = dy * dy + dz * dz;
-        const Real r = std::sqrt(r2);
-        const Real dvy = vya - VY[b], dvz = vza - VZ[b];
-        return PairGeometry{dy, dz, r2, r, kernel_.F(r), dvy, dvz, dvy * dy + dvz * dz};
-      };
       auto fluid_pairs = [&](auto with_w, const std::uint32_t* list, int count) __attribute__((always_inline)) {
         constexpr bool kW = decltype(with_w)::value;
         Real s_ay = 0, s_az = 0, s_drho = 0, s_xy = 0, s_xz = 0;
         for (int k = 0; k < count; ++k) {
           const std::size_t b = list[k];
-          const auto [dy, dz, r2, r, F, dvy, dvz, vr] = geometry(b);
+          const Real dy = ya - Y[b], dz = za - Z[b];
+          const Real r2 = dy * dy + dz * dz;
+          const Real r = std::sqrt(r2);
+          const Real F = kernel_.F(r);
+          const Real dvy = vya - VY[b], dvz = vza - VZ[b];
+          const Real vr = dvy * dy + dvz * dz;
           const Real mb = M[b], rhob = RHO[b];
           const Real inv_r2e = 1.0 / (r2 + eta2);
           const Real cont = vr * F;  // continuity: drho_a += m_b cont, drho_b += m_a cont
@@ -286,7 +283,12 @@ class ForceLoop final : public ForceModel {
         for (int k = 0; k < count; ++k) {
           const std::size_t b = list[k];
           const SourceKind kb = KIND[b];
-          const auto [dy, dz, r2, r, F, dvy, dvz, vr] = geometry(b);
+          const Real dy = ya - Y[b], dz = za - Z[b];
+          const Real r2 = dy * dy + dz * dz;
+          const Real r = std::sqrt(r2);
+          const Real F = kernel_.F(r);
+          const Real dvy = vya - VY[b], dvz = vza - VZ[b];
+          const Real vr = dvy * dy + dvz * dz;
           const Real mb = M[b];
           const Real cont = vr * F;
           const Real sg = std::abs(vr) / (r2 + eta2);
@@ -545,9 +547,6 @@ class ForceLoop final : public ForceModel {
       std::fill(sums.begin() + static_cast<long>(a), sums.begin() + static_cast<long>(b), PairSums{});
       if (!xsph.empty()) std::fill(xsph.begin() + static_cast<long>(a), xsph.begin() + static_cast<long>(b), Vec2{});
     }
-  };
-  struct PairGeometry {
-    Real dy, dz, r2, r, F, dvy, dvz, vr;
   };
   // Partners of each source of a band, in the order the search met them:
   // fluid partners of source a0 + k in fluid[fluid_begin[k], fluid_begin[k + 1]),
