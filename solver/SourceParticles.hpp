@@ -51,7 +51,7 @@ struct SourceParticles {
     index.resize(first + n);
     for (std::size_t i = 0; i < n; ++i) index[first + i] = static_cast<std::uint32_t>(i);
   }
-  /// Appends one particle; pressure-derived fields are filled by finalize().
+  /// Appends one particle; the pressure-derived fields are filled by gather().
   void push(Real y_, Real z_, Real vy_, Real vz_, Real rho_, Real p_, Real m_, SourceKind k, std::uint32_t idx) {
     y.push_back(y_);
     z.push_back(z_);
