@@ -7,6 +7,7 @@ add_library(shipdynamics
   GzCurve.cpp
   History.cpp
   HydroTable.cpp
+  IrregularWave.cpp
   OdeSolver.cpp
   PeriodicOrbit.cpp
   RadiationStateSpace.cpp
@@ -14,11 +15,13 @@ add_library(shipdynamics
   Scene.cpp
   SceneSection.cpp
   Ship.cpp
+  SpectralEstimate.cpp
   SteadyState.cpp
   Sweep.cpp
   SweepRecord.cpp
   TankCoupling.cpp
   TankModel.cpp
+  WaveSpectrum.cpp
   bem/BemData.cpp
   bem/BemReader.cpp
   bem/BemioReader.cpp
