@@ -153,19 +153,60 @@ double response_variance(const SeaSpectrum& spectrum, const ExcitationRao& H, do
       [&](double w) { return (H ? std::norm(H(w)) : 1.0) * spectrum.density(w); }, w_lo, w_hi, kBandPieces);
 }
 
-double sample_variance_error(const SeaSpectrum& spectrum, const ExcitationRao& H, double w_lo, double w_hi,
-                             double duration) {
+double sample_variance_error(const SpectralDensity& Sx, double w_lo, double w_hi, double duration) {
   check_band(w_lo, w_hi);
   if (!(duration > 0.0) || !std::isfinite(duration)) {
     throw std::invalid_argument("sample variance error: duration must be finite and > 0 s");
   }
   const double integral = composite_quadrature(
       [&](double w) {
-        const double sx = (H ? std::norm(H(w)) : 1.0) * spectrum.density(w);
-        return sx * sx;
+        const double s = Sx(w);
+        return s * s;
       },
       w_lo, w_hi, kBandPieces);
   return std::sqrt(kTwoPi / duration * integral);
+}
+
+double sample_variance_error(const SeaSpectrum& spectrum, const ExcitationRao& H, double w_lo, double w_hi,
+                             double duration) {
+  return sample_variance_error([&](double w) { return (H ? std::norm(H(w)) : 1.0) * spectrum.density(w); },
+                               w_lo, w_hi, duration);
+}
+
+double synthesis_variance_error(const SeaSpectrum& spectrum, const ExcitationRao& H, double w_lo, double w_hi,
+                                int components, double duration) {
+  check_band(w_lo, w_hi);
+  if (components < 1) throw std::invalid_argument("synthesis variance error: components must be >= 1");
+  if (!(duration > 0.0) || !std::isfinite(duration)) {
+    throw std::invalid_argument("synthesis variance error: duration must be finite and > 0 s");
+  }
+  const auto Sx = [&](double w) { return (H ? std::norm(H(w)) : 1.0) * spectrum.density(w); };
+  const double dw = (w_hi - w_lo) / components;
+
+  // Per bin: the mean and mean square of S_x over the bin give int S_x^2 and
+  // the stratified-sampling variance dw^2 (<S_x^2> - <S_x>^2) of sum S_x(w_i) dw.
+  const int pieces = std::max(1, kBandPieces / components);
+  double integral_sq = 0.0, stratified = 0.0;
+  for (int i = 0; i < components; ++i) {
+    const double a = w_lo + i * dw, b = (i + 1 == components) ? w_hi : a + dw;
+    const double mean = composite_quadrature(Sx, a, b, pieces) / dw;
+    const double mean_sq = composite_quadrature([&](double w) { const double s = Sx(w); return s * s; }, a, b, pieces) / dw;
+    integral_sq += mean_sq * dw;
+    stratified += dw * dw * std::max(0.0, mean_sq - mean * mean);
+  }
+
+  // Cross terms of pairs of components, the pair in one bin missing:
+  // I(x) = 2 int_0^1 (1 - v) sinc^2(v x) dv, x = dw T / 2.
+  const double x = 0.5 * dw * duration;
+  const double I = 2.0 * composite_quadrature(
+                             [&](double v) {
+                               const double y = v * x;
+                               const double sinc = y < 1e-8 ? 1.0 : std::sin(y) / y;
+                               return (1.0 - v) * sinc * sinc;
+                             },
+                             0.0, 1.0, std::max(16, static_cast<int>(x)));
+  const double cross = integral_sq * std::max(0.0, kTwoPi / duration - dw * I);
+  return std::sqrt(cross + stratified);
 }
 
 }  // namespace slosh

@@ -9,11 +9,18 @@
 // variance of the series: units x^2 s/rad, comparable with SeaSpectrum::density.
 //
 // Linear prediction: a linear response x = H eta has the variance
-// sigma_x^2 = int |H(w)|^2 S(w) dw. A record of finite duration T of a
-// Gaussian process with one-sided spectrum S_x has a sample variance that
-// scatters about sigma_x^2 with
-//   std(sigma_hat^2) = sqrt((2 pi / T) int_0^inf S_x(w)^2 dw)
-// (T much longer than the correlation time; derivation in the doc).
+// sigma_x^2 = int |H(w)|^2 S(w) dw. The sample variance of a record of
+// duration T scatters about it (derivations in the doc, section 4):
+//   a Gaussian sea (a real one):
+//     var(sigma_hat^2) = (2 pi / T) int S_x^2 dw
+//   the synthesised sea of IrregularWave (fixed amplitudes, one uniform
+//   frequency per bin of width dw):
+//     var(sigma_hat^2) = int S_x^2 dw (2 pi / T - dw I(dw T / 2))
+//                        + sum_i dw^2 var_{w in bin i} S_x(w),
+//     I(x) = 2 int_0^1 (1 - v) (sin(v x) / (v x))^2 dv,
+//   which is below the Gaussian value (no amplitude fluctuation) and tends to
+//   the second, stratified-sampling term for T >> 2 pi / dw.
+// Both hold for T much longer than the correlation time of x.
 
 #include "shipdynamics/IrregularWave.hpp"  // ExcitationRao
 #include "shipdynamics/WaveSpectrum.hpp"
@@ -62,9 +69,19 @@ SeedSpread seed_spread(const std::vector<double>& values, double confidence = 0.
 double response_variance(const SeaSpectrum& spectrum, const ExcitationRao& H,
                          double w_lo, double w_hi);
 
+/// A one-sided spectral density S_x(w) (x^2 s/rad).
+using SpectralDensity = std::function<double(double)>;
+
 /// std of the sample variance of a record of duration T (s) of a Gaussian
-/// process x = H eta: sqrt((2 pi / T) int_{w_lo}^{w_hi} (|H|^2 S)^2 dw) (x^2).
+/// process of density S_x: sqrt((2 pi / T) int_{w_lo}^{w_hi} S_x^2 dw) (x^2).
+double sample_variance_error(const SpectralDensity& Sx, double w_lo, double w_hi, double duration);
+/// The same for x = H eta in the sea `spectrum` (S_x = |H|^2 S; H empty: eta).
 double sample_variance_error(const SeaSpectrum& spectrum, const ExcitationRao& H,
                              double w_lo, double w_hi, double duration);
+/// std over seeds of the sample variance of a record of duration T of
+/// x = H eta in an IrregularWave of `components` bins over [w_lo, w_hi], about
+/// response_variance(spectrum, H, w_lo, w_hi): the header's second formula.
+double synthesis_variance_error(const SeaSpectrum& spectrum, const ExcitationRao& H,
+                                double w_lo, double w_hi, int components, double duration);
 
 }  // namespace slosh

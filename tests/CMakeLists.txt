@@ -98,3 +98,14 @@ if(SLOSH_HAVE_MPI)
 endif()
 add_dependencies(slosh_shard_tests slosh)
 catch_discover_tests(slosh_shard_tests)
+
+# Irregular seas (issue 13): spectra, synthesis, Welch and statistics; only
+# the ship library, so that it builds without the tanks or the executable.
+set(seas_tests
+  seas/test_wave_spectrum.cpp
+  seas/test_irregular_wave.cpp
+  seas/test_spectral_estimate.cpp
+)
+add_executable(slosh_seas_tests test_main.cpp ${seas_tests})
+target_link_libraries(slosh_seas_tests PRIVATE shipdynamics Catch2::Catch2)
+catch_discover_tests(slosh_seas_tests)
