@@ -16,12 +16,14 @@
 //
 // Synthesis from a spectrum: [w_min, w_max] is cut into N equal bins of width
 // dw; component i takes one frequency w_i drawn uniformly inside bin i (so the
-// record does not repeat after 2 pi / dw; Tucker et al. 1984), amplitude
-// a_i = sqrt(2 S(w_i) dw) and phase eps_i uniform in [0, 2 pi). The random
-// numbers come from std::mt19937_64(seed), mapped to [0, 1) as
-// (r >> 11) * 2^-53 (no std:: distribution, whose output differs between
-// standard libraries): per component first the frequency, then the phase. The
-// same seed gives the same sea bit for bit on every platform.
+// record does not repeat after 2 pi / dw), amplitude a_i = sqrt(2 S(w_i) dw)
+// and phase eps_i uniform in [0, 2 pi). The amplitudes are fixed, not random,
+// so a record's variance scatters less over seeds than a Gaussian sea's
+// (Tucker et al. 1984; synthesis_variance_error in SpectralEstimate.hpp says
+// by how much). The random numbers come from std::mt19937_64(seed), mapped to
+// [0, 1) as (r >> 11) * 2^-53 (no std:: distribution, whose output differs
+// between standard libraries): per component first the frequency, then the
+// phase. The same seed gives the same sea bit for bit on every platform.
 
 #include "shipdynamics/Ramp.hpp"
 #include "shipdynamics/WaveSpectrum.hpp"

@@ -4,7 +4,7 @@
 // the surface elevation is m0 = int_0^inf S(w) dw = (Hs / 4)^2 for every kind.
 //
 //   PiersonMoskowitz  S = (5/16) Hs^2 wp^4 w^-5 exp(-5/4 (wp/w)^4)
-//                     (DNV-RP-C205 3.5.5; m0 = Hs^2/16 exactly)
+//                     (DNV-RP-C205 section 3.5; m0 = Hs^2/16 exactly)
 //   Jonswap           S = C(gamma) S_PM(w) gamma^r,
 //                     r = exp(-(w - wp)^2 / (2 sigma^2 wp^2)),
 //                     sigma = 0.07 (w <= wp), 0.09 (w > wp)

@@ -178,17 +178,20 @@ TEST_CASE("The synthesis variance error matches the scatter over many seeds", "[
   // dt = 0.8 s: the Nyquist frequency 3.9 rad/s lies above the band (3.2 rad/s).
   const double dt = 0.8, T = 40.0 * s.tp();
   const double gaussian = sample_variance_error(s, {}, lo, hi, T);
+  CHECK(gaussian > 0.0);
   double mean = 0.0;
 
   SECTION("record shorter than the repeat time 2 pi / dw: close to Gaussian but below") {
-    const int N = 300;  // 2 pi / dw = 706 s > T = 320 s
+    const int N = 300;
+    CHECK(2.0 * M_PI / ((hi - lo) / N) > T);
     const double measured = scatter_over_seeds(s, {}, N, T, dt, mean);
     CHECK(measured == Approx(synthesis_variance_error(s, {}, lo, hi, N, T)).epsilon(0.15));
     CHECK(measured < 0.9 * gaussian);
     CHECK(std::abs(mean - response_variance(s, {}, lo, hi)) < 4.0 * measured / std::sqrt(300.0));
   }
   SECTION("record longer than the repeat time: far below Gaussian") {
-    const int N = 60;  // 2 pi / dw = 141 s < T
+    const int N = 60;
+    CHECK(2.0 * M_PI / ((hi - lo) / N) < T);
     const double measured = scatter_over_seeds(s, {}, N, T, dt, mean);
     CHECK(measured == Approx(synthesis_variance_error(s, {}, lo, hi, N, T)).epsilon(0.15));
     CHECK(measured < 0.6 * gaussian);

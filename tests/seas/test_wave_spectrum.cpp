@@ -12,12 +12,12 @@ using namespace slosh;
 
 namespace {
 
-// PM of DNV-RP-C205 (3.5.5) in its own words: S = 5/16 Hs^2 wp^4 w^-5 exp(-5/4 (w/wp)^-4).
+// PM of DNV-RP-C205 (section 3.5) in its own words: S = 5/16 Hs^2 wp^4 w^-5 exp(-5/4 (w/wp)^-4).
 double pm_formula(double hs, double tp, double w) {
   const double wp = 2.0 * M_PI / tp;
   return 5.0 / 16.0 * hs * hs * std::pow(wp, 4) * std::pow(w, -5) * std::exp(-1.25 * std::pow(w / wp, -4));
 }
-// JONSWAP of DNV-RP-C205 (3.5.5) with its A_gamma = 1 - 0.287 ln(gamma).
+// JONSWAP of DNV-RP-C205 (section 3.5) with its A_gamma = 1 - 0.287 ln(gamma).
 double jonswap_dnv(double hs, double tp, double gamma, double w) {
   const double wp = 2.0 * M_PI / tp;
   const double sigma = w <= wp ? 0.07 : 0.09;
@@ -133,6 +133,8 @@ TEST_CASE("The default band ends where the spectrum falls to the fraction of its
     }
     // PM's energy above x = w/wp is 5/4 x^-4 of m0 for large x (tail c x^-5).
     const auto [lo, hi] = s.band(1e-3);
+    CHECK(lo / s.peak_frequency() > 0.5);  // the band's ends in wp, for docs/irregular-seas.md
+    CHECK(hi / s.peak_frequency() < 6.0);
     CHECK(s.band_fraction(lo, hi) > 0.995);
     CHECK(s.band_fraction(lo, hi) < 1.0);
   }
