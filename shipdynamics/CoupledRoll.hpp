@@ -2,7 +2,8 @@
 // The ship's roll equation carrying a tank (docs/tank-interface.md): the
 // ShipDriver of the glue (TankCoupling.hpp).
 //
-// State y = [phi, phi', q_1..q_n, q_1'..q_n'] with n = tank.dof(). In each
+// State y = [phi, phi', q_1..q_n, q_1'..q_n', x_1..x_r] with n = tank.dof()
+// and r the radiation memory states of the Cummins form (0 frozen). In each
 // right-hand side the (n+1)x(n+1) system
 //     [J_S + A44 + I_l   c^T ] [phi'']   [M_rest + M_damp + M_w + moment]
 //     [c                 mass] [q''  ] = [force                         ]
@@ -30,10 +31,11 @@ class ShipDriver final : public MotionDriver {
  public:
   ShipDriver(const RollEquation& eq, const TankModel& tank, double phi0, double phi_dot0);
 
-  /// t, phi, phi_dot, phi_ddot, M_add (= -A44 phi''), M_rest, M_damp_linear,
-  /// M_damp_quadratic, M_wave, M_fl.
+  /// t, phi, phi_dot, phi_ddot, M_add (= -A44 phi'', or -A44_inf phi''), M_rest,
+  /// M_damp_linear, M_damp_quadratic, M_wave, M_fl; the Cummins form adds
+  /// M_radiation_memory (= -mu).
   std::vector<Channel> channels() const override;
-  int state_size() const override { return 2 + 2 * n_; }
+  int state_size() const override { return 2 + 2 * n_ + r_; }
   void initial_state(double* y) const override;
   bool feedback() const override { return true; }
   RollMotion motion(double t, const double* y, double* q_ddot) override;
@@ -46,7 +48,7 @@ class ShipDriver final : public MotionDriver {
  private:
   const RollEquation& eq_;
   const TankModel& tank_;
-  int n_;
+  int n_, r_;  // tank dof, memory states
   double phi0_, phi_dot0_;
   // Preallocated workspace of the right-hand side (no allocation inside it).
   TankLoad load_;

@@ -4,6 +4,7 @@
 #include <gsl/gsl_roots.h>
 
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -15,15 +16,62 @@ RollEquation::RollEquation(const Ship& ship, const HydroCoefficients& coeff, con
       wave_(wave),
       delta_(ship.displacement_weight()),
       wave_amplitude_(RegularWave::moment_amplitude(ship.displacement_weight() * ship.GM, coeff.alpha0,
-                                                    wave.steepness)) {}
+                                                    wave.steepness)),
+      inertia_(ship.roll_inertia + coeff.A44),
+      linear_damping_(coeff.B44 + ship.viscous_damping) {
+  if (wave.steepness != 0.0) excitation_ = std::make_shared<const RegularWaveMoment>(wave_amplitude_, wave);
+}
 
-RollMoments RollEquation::moments(double t, double phi, double phi_dot) const {
+RollEquation::RollEquation(const Ship& ship, std::shared_ptr<const CumminsRoll> radiation,
+                           std::shared_ptr<const RollExcitation> excitation, const RegularWave& wave,
+                           const HydroCoefficients& coeff)
+    : ship_(ship),
+      coeff_(coeff),
+      wave_(wave),
+      delta_(ship.displacement_weight()),
+      linear_damping_(ship.viscous_damping),
+      cummins_(std::move(radiation)),
+      excitation_(std::move(excitation)) {
+  if (!cummins_) throw std::invalid_argument("RollEquation: the Cummins form needs its radiation data");
+  inertia_ = ship.roll_inertia + cummins_->A_inf;
+  if (auto* r = dynamic_cast<const RegularWaveMoment*>(excitation_.get())) wave_amplitude_ = r->amplitude();
+}
+
+RollMoments RollEquation::moments(double t, double phi, double phi_dot, const double* memory) const {
   RollMoments m;
   m.restoring = -delta_ * ship_.gz(phi);
-  m.damping_linear = -coeff_.B44 * phi_dot;
+  if (cummins_) {
+    const RadiationStateSpace& s = cummins_->memory;
+    double mu = 0.0;
+    for (int i = 0; i < s.order; ++i) mu += s.C[i] * memory[i];
+    m.radiation_memory = -mu;
+  }
+  m.damping_linear = -linear_damping_ * phi_dot;
   m.damping_quadratic = -ship_.quadratic_damping * phi_dot * std::abs(phi_dot);
-  if (wave_.steepness != 0.0) m.wave = wave_amplitude_ * std::sin(wave_.omega * t) * wave_.ramp.value(t);
+  if (excitation_) m.wave = excitation_->moment(t);
   return m;
+}
+
+void RollEquation::memory_rate(const double* x, double phi_dot, double* x_dot) const {
+  if (!cummins_) return;
+  const RadiationStateSpace& s = cummins_->memory;
+  const int n = s.order;
+  for (int i = 0; i < n; ++i) {
+    double v = s.B[i] * phi_dot;
+    for (int j = 0; j < n; ++j) v += s.A(i, j) * x[j];
+    x_dot[i] = v;
+  }
+}
+
+std::shared_ptr<const CumminsRoll> ship_radiation(const Ship& ship) {
+  const HydroTable& t = ship.hydro;
+  std::vector<double> A, B;
+  for (double w : t.omegas()) {
+    const HydroCoefficients c = t.at(w);
+    A.push_back(c.A44);
+    B.push_back(c.B44);
+  }
+  return std::make_shared<const CumminsRoll>(cummins_roll(t.omegas(), A, B, ship.A44_inf, {}, {}, t.source()));
 }
 
 double natural_roll_frequency(const Ship& ship) {

@@ -79,6 +79,17 @@ RollScene parse(SceneSection& root, const TankRegistry& tanks) {
   waves.finish();
   SceneSection hydro = root.optional_section("hydro");
   sc.allow_extrapolation = hydro.flag("allow_extrapolation", false);
+  sc.radiation_given = hydro.has("radiation");
+  sc.radiation_where = hydro.where("radiation");
+  sc.cummins = hydro.choice("radiation", {"frozen", "cummins"}, "frozen") == "cummins";
+  if (sc.cummins) {
+    if (!sc.ship) hydro.fail("radiation", "the Cummins form needs a ship scene (a ship file with its hydro table)");
+    try {
+      sc.radiation = ship_radiation(*sc.ship);
+    } catch (const std::exception& e) {
+      hydro.fail("radiation", std::string("cannot fit the radiation memory: ") + e.what());
+    }
+  }
   hydro.finish();
 
   if (root.has("sweep")) {
@@ -156,6 +167,29 @@ RollScene parse(SceneSection& root, const TankRegistry& tanks) {
     f.finish();
     sc.forced = fs;
   }
+  if (root.has("seastate")) {
+    SceneSection ss = root.section("seastate");
+    SeaStateSettings st;
+    const std::string kind = ss.choice("spectrum", {"jonswap", "pierson_moskowitz", "ittc"}, "jonswap");
+    st.spectrum = kind == "jonswap" ? SpectrumKind::Jonswap
+                  : kind == "ittc"  ? SpectrumKind::Ittc
+                                    : SpectrumKind::PiersonMoskowitz;
+    st.hs = ss.number("hs", Range::between(1e-6, 30.0), "m");
+    st.tp = ss.number("tp", Range::between(0.05, 60.0), "s");
+    if (st.spectrum == SpectrumKind::Jonswap) st.gamma = ss.number("gamma", 3.3, Range::between(1.0, 10.0), "-");
+    st.duration = ss.number("duration", Range::duration(), "s");
+    st.ramp_duration = ss.number("ramp_duration", 10.0 * st.tp, Range::between(0.0, 1e6), "s");
+    st.sample_interval = ss.number("sample_interval", st.tp / 32.0, Range::interval(), "s");
+    st.seeds = ss.integer("seeds", 1, Range::between(1, 10000));
+    st.seed_base = static_cast<std::uint64_t>(ss.integer("seed_base", 1, Range::between(0, 2000000000)));
+    st.components = ss.integer("components", 300, Range::between(1, 100000));
+    st.jobs = ss.integer("jobs", 0, Range::between(0, 1024));
+    if ((st.ramp_duration + st.duration) / st.sample_interval > kMaxHistoryRows)
+      ss.fail("sample_interval", "at most " + std::to_string(static_cast<long>(kMaxHistoryRows)) +
+                                     " history rows per seed ((ramp_duration + duration) / sample_interval)");
+    ss.finish();
+    sc.seastate = st;
+  }
   // A design study's section belongs to `slosh design`, which reads it and
   // loads the scene without it; any other command refuses it by name.
   if (root.has("design")) root.fail("design", "a design study's section: run this scene with `slosh design`");
@@ -229,13 +263,24 @@ SteadyEstimate from_marching(const WaveRunResult& r, double T, int ramp_periods,
 
 }  // namespace
 
+RollEquation wave_equation(const RollScene& sc, const HydroCoefficients& coeff, const RegularWave& wave) {
+  require_ship(sc);
+  if (!sc.cummins) return RollEquation(*sc.ship, coeff, wave);
+  std::shared_ptr<const RollExcitation> m;
+  if (wave.steepness != 0.0)
+    m = std::make_shared<const RegularWaveMoment>(
+        RegularWave::moment_amplitude(sc.ship->displacement_weight() * sc.ship->GM, coeff.alpha0, wave.steepness),
+        wave);
+  return RollEquation(*sc.ship, sc.radiation, m, wave, coeff);
+}
+
 WaveRunResult run_wave(const RollScene& sc, double omega, const std::function<void(double, double)>& progress) {
   require_ship(sc);
   WaveRunResult r;
   r.omega = omega;
   r.coeff = sc.ship->hydro.at(omega, sc.allow_extrapolation);
   RegularWave wave{omega, sc.steepness, SinSquaredRamp{sc.ramp_periods * 2.0 * M_PI / omega}};
-  RollEquation eq(*sc.ship, r.coeff, wave);
+  const RollEquation eq = wave_equation(sc, r.coeff, wave);
   const double T = wave.period();
   const SteadyStateSettings& st = sc.steady;
   const bool study = st.protocol == SteadyProtocol::Study;
@@ -335,7 +380,7 @@ DecayRunResult run_decay(const RollScene& sc) {
   r.omega_coefficients = sc.decay_omega ? *sc.decay_omega : natural_roll_frequency(*sc.ship);
   r.coeff = sc.ship->hydro.at(r.omega_coefficients, sc.allow_extrapolation);
   RegularWave calm{r.omega_coefficients, 0.0, {}};
-  RollEquation eq(*sc.ship, r.coeff, calm);
+  const RollEquation eq = wave_equation(sc, r.coeff, calm);
   r.run = integrate(sc, eq, sc.decay_duration, calm.period() / sc.samples_per_period);
   return r;
 }

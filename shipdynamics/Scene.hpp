@@ -10,6 +10,7 @@
 #include "shipdynamics/ForcedRoll.hpp"
 #include "shipdynamics/OdeSolver.hpp"
 #include "shipdynamics/SceneSection.hpp"
+#include "shipdynamics/SeaStateSettings.hpp"
 #include "shipdynamics/Ship.hpp"
 #include "shipdynamics/SteadyState.hpp"
 #include "shipdynamics/TankModel.hpp"
@@ -65,6 +66,13 @@ struct RollScene {
   int jobs = 0;                     ///< sweep.jobs: frequencies run at once; 0 = one per core
   int samples_per_period = 64;
   bool allow_extrapolation = false;
+  /// hydro.radiation: frozen (A44, B44 at the run's frequency; the default)
+  /// or cummins (A44_inf and the radiation memory; docs/roll-model.md).
+  bool cummins = false;
+  std::shared_ptr<const CumminsRoll> radiation;  ///< the memory fit, with cummins
+  bool radiation_given = false;  ///< the scene names hydro.radiation
+  std::string radiation_where;   ///< FILE:LINE: key 'hydro.radiation', for messages
+  std::optional<SeaStateSettings> seastate;  ///< the `seastate:` section, if any (slosh seastate)
   double decay_duration = 0.0;         ///< s, free decay only
   std::optional<double> decay_omega;   ///< coefficients' frequency for free decay; unset = natural
   double phi0 = 0.0, phi_dot0 = 0.0;   ///< rad, rad/s
@@ -114,5 +122,8 @@ struct DecayRunResult {
   RollRunResult run;
 };
 DecayRunResult run_decay(const RollScene& scene);
+
+/// The roll equation of a regular-wave run at w in the scene's radiation form.
+RollEquation wave_equation(const RollScene& scene, const HydroCoefficients& coeff, const RegularWave& wave);
 
 }  // namespace slosh

@@ -92,10 +92,15 @@ Ship load_ship(SceneSection& s) {
   gz.finish();
 
   // hydro_table: a CSV roll table or a BEM file (shipdynamics/bem/ShipHydro.hpp).
-  HydroTable table = bem::hydro_table(bem::read_hydro_spec(s), rho, g, rho * g * L * B * T * GM);
+  const bem::HydroSpec spec = bem::read_hydro_spec(s);
+  HydroTable table = bem::hydro_table(spec, rho, g, rho * g * L * B * T * GM);
   check_hydro_physical(table, s, rho, g, L, B, D, T, GM, J);
+  // Linear damping beyond the table's radiation B44 (docs/roll-model.md, "The Cummins form").
+  const double Bv = s.number("viscous_damping", 0.0, Range::between(0.0, J_max), "N m s, at most rho L B D B^2");
+  bem::RollRadiationData rad = bem::roll_radiation_data(spec, table, rho, g, rho * g * L * B * T * GM);
   s.finish();
-  return Ship{name, L, B, D, T, KG, GM, J, Bq, rho, g, std::move(curve), std::move(table)};
+  return Ship{name, L, B, D, T, KG, GM, J, Bq, rho, g, std::move(curve), std::move(table),
+              Bv, rad.A_inf, std::move(rad.X)};
 }
 
 Ship load_ship(const std::string& path) {

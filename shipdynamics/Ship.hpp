@@ -7,7 +7,10 @@
 #include "shipdynamics/SceneSection.hpp"
 #include "shipdynamics/TankModel.hpp"
 
+#include <complex>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace slosh {
 
@@ -25,6 +28,16 @@ struct Ship {
   double g = 9.81;            ///< m/s^2
   GzCurve gz;
   HydroTable hydro;
+  /// B_visc, N m s: linear damping beyond the table's radiation B44 (viscous,
+  /// bilge keels; ship key viscous_damping, default 0). Both radiation forms
+  /// add it (docs/roll-model.md, "The Cummins form").
+  double viscous_damping = 0.0;
+  /// A44 at infinite frequency from the BEM file, when it has it (kg m^2).
+  std::optional<double> A44_inf;
+  /// X44(w) per unit wave amplitude at hydro.omegas() (N m/m, e^{+i w t},
+  /// the ship's heading): from the BEM file, or for a CSV table the model's
+  /// Delta GM alpha0 k e^{-i pi/2}, k = w^2/g (docs/hydrodynamics.md).
+  std::vector<std::complex<double>> roll_excitation;
 
   /// Displaced volume, constant with heel for the box barge (m^3).
   double volume() const { return length * breadth * draft; }

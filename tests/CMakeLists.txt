@@ -5,6 +5,7 @@ include(Catch)
 set(ship_tests
   test_scene_section.cpp
   ship/test_bad_input.cpp
+  ship/test_cummins_roll.cpp
   ship/test_forced_roll.cpp
   ship/test_hydro_gz.cpp
   ship/test_reference_integration.cpp

@@ -73,4 +73,26 @@ HydroTable hydro_table(const HydroSpec& spec, double rho, double g, double delta
   }
 }
 
+RollRadiationData roll_radiation_data(const HydroSpec& spec, const HydroTable& table, double rho, double g,
+                                      double delta_GM) {
+  RollRadiationData r;
+  if (spec.format == "csv") {
+    // The model's wave moment Delta GM alpha0 pi s_w sin(w t) with pi s_w = k zeta:
+    // per unit amplitude Delta GM alpha0 k, a quarter period behind the elevation cos(w t).
+    for (double w : table.omegas())
+      r.X.push_back(std::polar(delta_GM * table.at(w).alpha0 * w * w / g, -M_PI / 2));
+    return r;
+  }
+  try {
+    const DofCurve c = roll_curve(spec, rho, g);
+    r.A_inf = c.A_inf;
+    r.X = c.X;
+  } catch (const SceneError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw SceneError(e.what());
+  }
+  return r;
+}
+
 }  // namespace slosh::bem

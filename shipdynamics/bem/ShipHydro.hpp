@@ -17,7 +17,9 @@
 #include "shipdynamics/SceneSection.hpp"
 #include "shipdynamics/bem/BemReader.hpp"
 
+#include <complex>
 #include <optional>
+#include <vector>
 #include <string>
 
 namespace slosh::bem {
@@ -41,5 +43,16 @@ DofCurve roll_curve(const HydroSpec& spec, double rho, double g);
 /// The table the frozen roll equation uses: the CSV as it is, or A44, B44 and
 /// alpha0 = |X44| / (delta_GM k) from a BEM file (delta_GM = rho g Vol GM, N m).
 HydroTable hydro_table(const HydroSpec& spec, double rho, double g, double delta_GM);
+
+/// What the Cummins form and irregular seas need beyond the table: A44_inf
+/// (when the file has it) and the roll excitation X44(w) per unit wave
+/// amplitude at the table's frequencies (e^{+i w t}); for a CSV table X44 is
+/// the model's Delta GM alpha0 k e^{-i pi/2} with k = w^2 / g.
+struct RollRadiationData {
+  std::optional<double> A_inf;
+  std::vector<std::complex<double>> X;
+};
+RollRadiationData roll_radiation_data(const HydroSpec& spec, const HydroTable& table, double rho, double g,
+                                      double delta_GM);
 
 }  // namespace slosh::bem

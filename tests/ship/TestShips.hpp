@@ -52,7 +52,7 @@ inline Ship linear_barge() {
     arm.push_back(b.GM * d * M_PI / 180.0);
   }
   return Ship{b.name, b.length, b.breadth, b.depth, b.draft, b.KG, b.GM, b.roll_inertia, 0.0, b.rho, b.g,
-              GzCurve::table(heel, arm, "linear"), b.hydro};
+              GzCurve::table(heel, arm, "linear"), b.hydro, b.viscous_damping, b.A44_inf, b.roll_excitation};
 }
 
 /// A rigid (frozen) liquid of inertia I about G, as a sub-stepped tank: it
