@@ -37,6 +37,8 @@ std::string usage_line(const std::string& command) {
       {"bench", "usage: slosh bench SCENE [--repeats N] [--omega W1,...]"},
       {"hydro", "usage: slosh hydro SHIP_OR_BEM_FILE [--dof 4] [--heading-deg B] [--format F] [--rho R] [--g G] "
                 "[--ulen L] [--out DIR]"},
+      {"seastate", "usage: slosh seastate SCENE [--hs H] [--tp T] [--gamma G] [--duration S] [--seeds N] [--jobs J] "
+                   "[--out DIR]"},
   };
   auto it = lines.find(command);
   return it != lines.end() ? it->second : "usage: slosh " + command + " [options]";

@@ -3,6 +3,7 @@ add_library(slosh_app STATIC
   Args.cpp
   BenchCommand.cpp
   CompareCommand.cpp
+  CompareSeaState.cpp
   DesignCommand.cpp
   ErrorHandling.cpp
   ForcedCommand.cpp
@@ -12,6 +13,7 @@ add_library(slosh_app STATIC
   ResultFiles.cpp
   ResultTables.cpp
   RunCommand.cpp
+  SeaStateCommand.cpp
   Signals.cpp
   Shard.cpp
   SweepCommand.cpp

@@ -58,6 +58,7 @@ int cmd_design(const Args& a);
 int cmd_columns(const Args& a);
 int cmd_merge(const Args& a);
 int cmd_hydro(const Args& a);
+int cmd_seastate(const Args& a);
 
 /// Refuses (SceneError naming `key`, the option or scene key that asked for
 /// them) frequencies outside the scene's hydrodynamic table.

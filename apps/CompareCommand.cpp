@@ -3,6 +3,7 @@
 #include "apps/ResultFiles.hpp"
 #include "apps/Signals.hpp"
 #include "apps/ResultTables.hpp"
+#include "apps/SeaStateOutput.hpp"
 #include "shipdynamics/Sweep.hpp"
 
 #include <cctype>
@@ -22,7 +23,10 @@ const char* kHelp =
     "LABEL_roll_amplitude_deg and LABEL_periodic, and for every scene after the\n"
     "first LABEL_reduction = 1 - phi_LABEL / phi_FIRST (the roll reduction\n"
     "against the first scene, e.g. the ballast condition). Each scene's own\n"
-    "sweep.csv goes to DIR/LABEL/. Plot with tools/plot_roll.py DIR/roll.png DIR/compare.csv.\n";
+    "sweep.csv goes to DIR/LABEL/. Plot with tools/plot_roll.py DIR/roll.png DIR/compare.csv.\n"
+    "When the first scene has a seastate section, every scene is rolled in that sea\n"
+    "instead (slosh seastate) and DIR/seastate_compare.csv gives each scene's roll std\n"
+    "and its RMS reduction against the first; DIR/LABEL/seastate.csv each.\n";
 
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
@@ -68,6 +72,7 @@ int cmd_compare(const Args& a) {
       for (const auto& p : a.positional()) labels.push_back(stem(p));
     if (labels.size() != scenes.size()) throw UsageError("--labels needs one label per scene");
     check_labels(labels, a.get("labels").has_value());
+    if (scenes[0].seastate) return compare_seastates(a, scenes, labels);  // RMS reduction in an irregular sea
     const std::vector<double> omegas = a.numbers("omega").value_or(scenes[0].sweep_omegas);
     if (omegas.empty()) throw UsageError("no frequencies: give --omega or a sweep.omega in the first scene");
     for (const auto& sc : scenes) {

@@ -115,12 +115,70 @@ Table<CompareRow> compare_table(const std::vector<std::string>& labels) {
   return t;
 }
 
-std::vector<std::string> table_names() { return {"sweep.csv", "forced.csv", "compare.csv"}; }
+double pooled_roll_std(const SeaStateResult& r) {
+  double v = 0.0;
+  for (const SeaStateSeed& s : r.seeds) v += s.roll_stats.std * s.roll_stats.std;
+  return std::sqrt(v / std::max<std::size_t>(1, r.seeds.size()));
+}
+
+namespace {
+double pooled_wave_std(const SeaStateResult& r) {
+  double v = 0.0;
+  for (const SeaStateSeed& s : r.seeds) v += s.wave_stats.std * s.wave_stats.std;
+  return std::sqrt(v / std::max<std::size_t>(1, r.seeds.size()));
+}
+double largest_roll(const SeaStateResult& r) {
+  double m = 0.0;
+  for (const SeaStateSeed& s : r.seeds) m = std::max(m, s.roll_stats.max_abs);
+  return m;
+}
+}  // namespace
+
+const Table<SeaStateRow>& seastate_table() {
+  using R = SeaStateRow;
+  auto seed = [](const R& r) -> const SeaStateSeed& { return r.result->seeds[r.index]; };
+  static const Table<R> t = {
+      {"seed", "", "the realisation's seed (`all`: every seed together)",
+       [seed](const R& r) { return r.index < 0 ? std::nan("") : static_cast<double>(seed(r).seed); }, true},
+      {"roll_std_deg", "deg", "standard deviation of roll over the record (`all`: sqrt of the mean variance)",
+       [seed](const R& r) { return kDeg * (r.index < 0 ? pooled_roll_std(*r.result) : seed(r).roll_stats.std); }},
+      {"roll_significant_deg", "deg", "significant roll, 4 roll_std_deg",
+       [seed](const R& r) { return 4 * kDeg * (r.index < 0 ? pooled_roll_std(*r.result) : seed(r).roll_stats.std); }},
+      {"roll_max_deg", "deg", "largest abs(roll) over the record (`all`: over every record)",
+       [seed](const R& r) { return kDeg * (r.index < 0 ? largest_roll(*r.result) : seed(r).roll_stats.max_abs); }},
+      {"wave_std_m", "m", "standard deviation of the wave elevation at the ship (Hs / 4 for a long record)",
+       [seed](const R& r) { return r.index < 0 ? pooled_wave_std(*r.result) : seed(r).wave_stats.std; }},
+  };
+  return t;
+}
+
+const Table<SeaStateCompareRow>& seastate_compare_table() {
+  using R = SeaStateCompareRow;
+  static const Table<R> t = {
+      {"scene", "", "the scene's position on the command line (0: the first, the reference; labels in the comment line)",
+       [](const R& r) { return static_cast<double>(r.index); }, true},
+      {"roll_std_deg", "deg", "pooled roll standard deviation of every seed (seastate.csv's `all` row)",
+       [](const R& r) { return kDeg * pooled_roll_std(*r.result); }},
+      {"roll_std_ci_low_deg", "deg", "95 % confidence interval of the mean per-seed roll std, low end",
+       [](const R& r) { return kDeg * r.result->roll_std.ci_low; }},
+      {"roll_std_ci_high_deg", "deg", "its high end",
+       [](const R& r) { return kDeg * r.result->roll_std.ci_high; }},
+      {"rms_reduction", "", "RMS roll reduction against the first scene, 1 - roll_std / roll_std of the first",
+       [](const R& r) { return 1.0 - pooled_roll_std(*r.result) / pooled_roll_std(*r.first); }},
+  };
+  return t;
+}
+
+std::vector<std::string> table_names() {
+  return {"sweep.csv", "forced.csv", "compare.csv", "seastate.csv", "seastate_compare.csv"};
+}
 
 std::string table_markdown(const std::string& name) {
   if (name == "sweep.csv") return markdown_of(sweep_table());
   if (name == "forced.csv") return markdown_of(forced_table());
   if (name == "compare.csv") return markdown_of(compare_table({"FIRST", "OTHER"}));
+  if (name == "seastate.csv") return markdown_of(seastate_table());
+  if (name == "seastate_compare.csv") return markdown_of(seastate_compare_table());
   throw std::invalid_argument("no result table '" + name + "'");
 }
 
@@ -134,7 +192,7 @@ namespace slosh::app {
 
 int cmd_columns(const Args& a) {
   if (a.help()) {
-    std::puts("usage: slosh columns TABLE   (TABLE: sweep.csv, forced.csv or compare.csv)\n"
+    std::puts("usage: slosh columns TABLE   (TABLE: sweep.csv, forced.csv, compare.csv, seastate.csv or seastate_compare.csv)\n"
               "Prints the columns of a result table, with units and meaning, as the\n"
               "markdown table that README.md shows.");
     return kOk;
@@ -143,7 +201,7 @@ int cmd_columns(const Args& a) {
     a.allow({});
     const std::vector<std::string> names = table_names();
     if (std::find(names.begin(), names.end(), a.scene()) == names.end())
-      throw UsageError("unknown table '" + a.scene() + "' (expected sweep.csv, forced.csv or compare.csv)");
+      throw UsageError("unknown table '" + a.scene() + "' (expected sweep.csv, forced.csv, compare.csv, seastate.csv or seastate_compare.csv)");
     std::fputs(table_markdown(a.scene()).c_str(), stdout);
     return kOk;
   });

@@ -7,6 +7,7 @@
 
 #include "apps/ResultFiles.hpp"
 #include "shipdynamics/ForcedRoll.hpp"
+#include "shipdynamics/SeaState.hpp"
 #include "shipdynamics/Sweep.hpp"
 
 #include <cmath>
@@ -47,6 +48,25 @@ struct CompareRow {
   const std::vector<std::vector<SweepPoint>>* all = nullptr;  ///< [scene][frequency]
 };
 Table<CompareRow> compare_table(const std::vector<std::string>& labels);
+
+/// seastate.csv: one row per seed, then the row `seed = all` (index -1)
+/// over every seed (README "Roll in irregular seas").
+struct SeaStateRow {
+  const SeaStateResult* result = nullptr;
+  int index = -1;  ///< the seed's slot; -1: every seed
+};
+const Table<SeaStateRow>& seastate_table();
+
+/// seastate_compare.csv (slosh compare of seastate scenes): one row per
+/// scene, its pooled roll std and the reduction against the first scene.
+struct SeaStateCompareRow {
+  int index = 0;  ///< the scene's position on the command line
+  const SeaStateResult* result = nullptr;
+  const SeaStateResult* first = nullptr;
+};
+const Table<SeaStateCompareRow>& seastate_compare_table();
+/// The pooled roll std of every seed, sqrt(mean of the per-seed variances) (rad).
+double pooled_roll_std(const SeaStateResult& r);
 
 /// The CSV of a table (atomic write).
 template <class Row>

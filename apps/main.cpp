@@ -29,6 +29,8 @@ const char* kUsage =
     "  columns TABLE                                    the columns of a result table (sweep.csv, forced.csv, compare.csv)\n"
     "  hydro   SHIP_OR_BEM_FILE [--dof 4] [--rho R] [--g G] [--ulen L] [--out DIR]\n"
     "                                                   the roll coefficients of a ship or BEM file (hydro.csv)\n"
+    "  seastate SCENE [--hs H --tp T --gamma G] [--duration S] [--seeds N] [--out DIR]\n"
+    "                                                   roll statistics in an irregular sea (seastate.csv)\n"
     "\n"
     "exit codes: 0 success, 1 simulation failed, 2 bad command line, 3 bad input file\n";
 
@@ -50,6 +52,7 @@ int main(int argc, char** argv) {
   if (cmd == "columns") return slosh::app::cmd_columns(args);
   if (cmd == "merge") return slosh::app::cmd_merge(args);
   if (cmd == "hydro") return slosh::app::cmd_hydro(args);
+  if (cmd == "seastate") return slosh::app::cmd_seastate(args);
   std::fprintf(stderr, "slosh: unknown command '%s'\n\n%s", cmd.c_str(), kUsage);
   return 2;
 }

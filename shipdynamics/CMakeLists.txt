@@ -13,6 +13,7 @@ add_library(shipdynamics
   RadiationStateSpace.cpp
   RollEquation.cpp
   Scene.cpp
+  SeaState.cpp
   SceneSection.cpp
   Ship.cpp
   SpectralEstimate.cpp

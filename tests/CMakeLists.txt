@@ -13,6 +13,7 @@ set(ship_tests
   ship/test_result_safety.cpp
   ship/test_result_tables.cpp
   ship/test_roll_response.cpp
+  ship/test_seastate.cpp
   ship/test_shipped_scenes.cpp
   ship/test_steady_state.cpp
   ship/test_sweep.cpp

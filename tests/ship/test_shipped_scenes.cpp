@@ -37,6 +37,6 @@ TEST_CASE("EveryShippedSceneLoads", "[scene]") {
       continue;
     }
     const RollScene sc = app::load(dir + "/" + f);
-    CHECK((!sc.sweep_omegas.empty() || !sc.forced_omegas.empty()));
+    CHECK((!sc.sweep_omegas.empty() || !sc.forced_omegas.empty() || sc.seastate));
   }
 }
