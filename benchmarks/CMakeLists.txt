@@ -34,3 +34,8 @@ target_link_libraries(steady_state_bench PRIVATE shipdynamics multimodal solver)
 add_executable(shallow_water_bench shallow_water_bench.cpp)
 target_link_libraries(shallow_water_bench PRIVATE shipdynamics shallowwater)
 target_compile_definitions(shallow_water_bench PRIVATE SLOSH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The Cummins roll equation: 1000 roll periods of the ballast barge and of case 1 in an irregular sea (issue 13).
+add_executable(cummins_bench cummins_bench.cpp)
+target_link_libraries(cummins_bench PRIVATE shipdynamics multimodal)
+target_compile_definitions(cummins_bench PRIVATE SLOSH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
