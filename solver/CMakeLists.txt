@@ -14,6 +14,7 @@ add_library(solver
   SphSystem.cpp
   SphTank.cpp
   OutOfBand.cpp
+  ParticleShifting.cpp
   TensileCorrection.cpp
   Viscosity.cpp
   Walls.cpp

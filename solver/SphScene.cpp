@@ -4,6 +4,7 @@
 #include "solver/Integrators.hpp"
 #include "solver/KernelQueries.hpp"
 #include "solver/OutOfBand.hpp"
+#include "solver/ParticleShifting.hpp"
 #include "solver/TensileCorrection.hpp"
 #include "solver/Viscosity.hpp"
 #include "solver/Walls.hpp"
@@ -38,6 +39,7 @@ sph::SphTankSettings read_sph_tank_settings(SceneSection& tank, const ShipSite& 
   s.walls = sph::wall_registry().read(p, "walls", "ghost");
   s.density = sph::density_registry().read(p, "density", "none");
   s.integrator = sph::integrator_registry().read(p, "integrator", "predictor-corrector");  // with its `courant`
+  s.shifting = sph::shifting_registry().read(p, "shifting", "none");
   s.xsph.on = p.flag("xsph", false);
   if (s.xsph.on) s.xsph.eps = p.number("xsph_epsilon", 0.5, Range::between(0.0, 1.0), "-");
   if (p.flag("tensile_correction", false)) s.tensile = *sph::tensile_form_registry().read(p, "tensile_form", "monaghan");

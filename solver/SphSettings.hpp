@@ -10,6 +10,7 @@
 #include "solver/DensityTreatment.hpp"
 #include "solver/Integrators.hpp"
 #include "solver/OutOfBand.hpp"
+#include "solver/ParticleShifting.hpp"
 #include "solver/TensileCorrection.hpp"
 #include "solver/Types.hpp"
 #include "solver/Viscosity.hpp"
@@ -46,6 +47,7 @@ struct SphSettings {
   std::shared_ptr<const WallParams> walls;               ///< null: ghost
   std::shared_ptr<const DensityParams> density;          ///< null: none
   std::shared_ptr<const IntegratorParams> integrator;    ///< null: predictor-corrector (its Courant number)
+  std::shared_ptr<const ShiftingParams> shifting;        ///< null: none
   XsphParams xsph;
   TensileParams tensile;                                 ///< off unless tensile.on
   Real sound_speed = 0.0;                                ///< m/s; 0: 20 sqrt(g depth)

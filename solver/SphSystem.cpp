@@ -69,6 +69,7 @@ SphSystem::SphSystem(const SphSettings& s)
   if (!set_.walls) set_.walls = wall_registry().defaults("ghost");
   if (!set_.density) set_.density = density_registry().defaults("none");
   if (!set_.integrator) set_.integrator = integrator_registry().defaults("predictor-corrector");
+  if (!set_.shifting) set_.shifting = shifting_registry().defaults("none");
   if (!set_.out_of_band) set_.out_of_band = out_of_band_registry().defaults("repair");
   {
     const Real k1 = kPi / s.breadth;
@@ -82,6 +83,7 @@ SphSystem::SphSystem(const SphSettings& s)
   state_.boundary = walls_->initial_boundary();
   density_ = set_.density->make();
   integrator_ = set_.integrator->make();
+  shifting_ = set_.shifting->make(s.kernel, h_);
 
   pair_.h = h_;
   pair_.dx = dx_;
@@ -134,7 +136,15 @@ void SphSystem::step(Real dt) {
   StepState st{state_.fluid, state_.boundary};
   const StepRates r{state_.last.rates, state_.last.brates};
   // After each update: the walls' conditions, then the rates of the new state.
-  const EvaluateFn evaluate = [this](Real t, bool positions_moved) {
+  // Before the step's last evaluation the particles are shifted, with the
+  // gradients of the evaluation before it (ParticleShifting.hpp), so the
+  // next step starts from the rates of the shifted state.
+  const int last = integrator_->evaluations_per_step();
+  int evaluation = 0;
+  const EvaluateFn evaluate = [this, dt, last, &evaluation](Real t, bool positions_moved) {
+    if (++evaluation == last &&
+        shifting_->shift(state_.last.sorted, state_.last.cells, dt, pair_.threads, state_.fluid, scratch_.shifting))
+      positions_moved = true;
     const bool kept_inside = constrain();
     evaluate_at(t, positions_moved || kept_inside);
   };

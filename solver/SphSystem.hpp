@@ -18,6 +18,7 @@
 #include "solver/Integrators.hpp"
 #include "solver/KernelQueries.hpp"
 #include "solver/ParticleArrays.hpp"
+#include "solver/ParticleShifting.hpp"
 #include "solver/SourceParticles.hpp"
 #include "solver/SphSettings.hpp"
 #include "solver/TankFrame.hpp"
@@ -78,6 +79,7 @@ struct SphScratch {
   PairLoopScratch pair;      ///< the pair loop's accumulators and partner lists
   StageScratch stages;       ///< the integrator's stage copies
   WallScratch walls;         ///< the wall treatment's buffers
+  ShiftingScratch shifting;  ///< particle shifting's buffers
   std::vector<std::size_t> perm;
   std::vector<Real> reorder, density;
   /// The pair scratch's partner lists belong to the sources of state.last at
@@ -128,6 +130,7 @@ class SphSystem {
   const Integrator& integrator() const { return *integrator_; }
   const Walls& walls() const { return *walls_; }
   const DensityTreatment& density_treatment() const { return *density_; }
+  const ParticleShifting& shifting() const { return *shifting_; }
 
   /// Starts from the current state at motion m (the time and the frame jump to m).
   void start_at(const RollMotion& m);
@@ -203,6 +206,7 @@ class SphSystem {
   std::unique_ptr<Walls> walls_;
   std::unique_ptr<DensityTreatment> density_;
   std::unique_ptr<Integrator> integrator_;
+  std::unique_ptr<ParticleShifting> shifting_;
   PairSettings pair_;  // g is set per evaluation, in a copy
   Real period_ = 0;    // s, T1 = 2 pi / omega_1 (the window of the out-of-band limit)
 
