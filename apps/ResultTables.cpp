@@ -9,6 +9,18 @@ namespace slosh::app {
 namespace {
 constexpr double kDeg = 180.0 / M_PI;
 double flag(bool b) { return b ? 1.0 : 0.0; }
+
+// The run's out-of-band density repairs of an SPH tank: the last (largest)
+// value of its cumulative channel sph_repairs (docs/sph.md "Out-of-band
+// densities"); 0 for a tank without that channel.
+double sph_repairs(const History& h) {
+  double n = 0.0;
+  for (std::size_t c = 0; c < h.channels.size(); ++c)
+    if (h.channels[c].name == "tank_sph_repairs")
+      for (double v : h.columns[c])
+        if (std::isfinite(v)) n = std::max(n, v);
+  return n;
+}
 }  // namespace
 
 const Table<SweepPoint>& sweep_table() {
@@ -61,6 +73,10 @@ const Table<SweepPoint>& sweep_table() {
        [](const P& p) { return double(p.result.run.stats.error_test_failures); }, true},
       {"coupling_passes", "", "advances of a sub-stepped tank, repeated passes of iterated intervals included",
        [](const P& p) { return double(p.result.run.coupling_passes); }, true},
+      {"sph_repairs", "",
+       "SPH tank: particle densities repaired back into the band (`sph.out_of_band: repair`) up to the run's last "
+       "sample; 0 for other tanks",
+       [](const P& p) { return sph_repairs(p.result.run.history); }, true},
       {"wall_s", "s", "wall time of this frequency", [](const P& p) { return p.wall_s; }},
   };
   return t;

@@ -3,6 +3,8 @@
 // densities"); never silently, and never past the limit per period.
 
 #include "SphTestSupport.hpp"
+#include "apps/ResultTables.hpp"
+#include "shipdynamics/Scene.hpp"
 #include "solver/SphTank.hpp"
 
 #include <catch2/catch.hpp>
@@ -117,4 +119,37 @@ TEST_CASE("SPH out-of-band keys of another policy are errors naming the key", "[
   CHECK_THROWS_WITH(sphtest::settings_from_yaml(rest_tank("out_of_band: abort, max_repairs_per_period: 3")),
                     Catch::Contains("tank.sph.max_repairs_per_period"));
   CHECK_THROWS_WITH(sphtest::settings_from_yaml(rest_tank("out_of_band: ignore")), Catch::Contains("tank.sph.out_of_band"));
+}
+
+TEST_CASE("sweep.csv reports the repairs of a run with forced repairs in sph_repairs and 0 for other tanks",
+          "[sph][out_of_band][results]") {
+  const slosh::TankRegistry tanks = {{"none", slosh::no_tank_type()}, {"sph", slosh::sph_tank_type()}};
+  auto sph_repairs = [](const slosh::SweepPoint& p) {
+    for (const auto& c : slosh::app::sweep_table())
+      if (c.name == "sph_repairs") return c.value(p);
+    FAIL("sweep.csv has no column sph_repairs");
+    return -1.0;
+  };
+  auto run = [&](const std::string& tank) {
+    const std::string text = "ship: " + std::string(SLOSH_SOURCE_DIR) + "/data/ships/reference_barge.yaml\n" +
+                             "tank: {" + tank + "}\nwaves: {steepness: 3.0e-3}\nsweep: {omega: [5.76], periods: 4}\n";
+    return slosh::SweepPoint{slosh::run_wave(slosh::load_scene_string(text, "repairs-test.yaml", tanks), 5.76), 0.0};
+  };
+  // The case-1 tank at 100 particles (17 x 6) with a density band (0.45 %)
+  // narrower than its hydrostatic range (0.5 % at the bottom row, 0.41 % at
+  // the next): the bottom row leaves the band again after every repair.
+  const slosh::SweepPoint forced =
+      run("model: sph, breadth: 0.1665, length: 1.0, depth: 0.056, height: 0.098, sph: {particles: 100, "
+          "sound_speed: 10, density: delta, density_band: 0.0045, max_repairs_per_period: 100000000}");
+  const std::vector<double>& channel = forced.result.run.history.column("tank_sph_repairs");
+  INFO("failure: " << forced.result.run.failure << "; repairs in the history " << channel.back());
+  CHECK(channel.back() > 17);
+  CHECK(sph_repairs(forced) == channel.back());
+  const slosh::SweepPoint ballast = run("model: none");
+  CHECK(sph_repairs(ballast) == 0.0);
+  // The same tank with the default band: no repair.
+  const slosh::SweepPoint calm =
+      run("model: sph, breadth: 0.1665, length: 1.0, depth: 0.056, height: 0.098, sph: {particles: 100, "
+          "sound_speed: 10, density: delta}");
+  CHECK(sph_repairs(calm) == 0.0);
 }
