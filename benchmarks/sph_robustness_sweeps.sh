@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The long SPH robustness runs of issue 16's "Done when" (hours of processor
 # time: not CI, not run by default). Each job writes a scene derived from a
-# shipped one (the robust settings below, or the study's exact ones) and runs
+# shipped one (its resolution changed; the shipped case-2 and tank-B scenes
+# hold the robust settings, their *_study.yaml twins the study's) and runs
 # it with the slosh CLI into benchmarks/results/sph_robustness/JOB/, with the
 # command, the scene and /usr/bin/time's report beside the result table.
 #
@@ -15,11 +16,12 @@
 # sweep.h5 / forced.h5 is the run's count; an aborted run is a row with
 # failed = 1 and its message.
 #
-# Robust settings (issue 16 item 5): mDBC walls, Wendland kernel, delta-SPH
-# 0.1, symplectic integrator with C_f = 0.2, out-of-band repair, no XSPH, no
-# tensile correction. Particle shifting and the equilibrium start are not
-# implemented yet, and neither is the dam break's initial liquid box, so the
-# dam-break validation is not among the jobs.
+# Robust settings (issue 16 item 5, the shipped scenes' defaults): mDBC walls,
+# Wendland kernel, delta-SPH 0.1, particle shifting (lind), symplectic
+# integrator with C_f = 0.2, out-of-band repair, no XSPH, no tensile
+# correction. A job name ending in _study runs the *_study.yaml scene instead.
+# The stress suite (forced roll 2-10 deg, T/T1 0.7-1.3, 200 periods) is
+# benchmarks/sph_stress_suite.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SLOSH=${SLOSH:-build/apps/slosh}
@@ -46,8 +48,8 @@ with open(dst, "w") as f:
     yaml.safe_dump(s, f, sort_keys=False)
 EOF
 }
-ROBUST=(walls=mdbc kernel=wendland density=delta delta=0.1 integrator=symplectic courant=0.2
-        out_of_band=repair xsph=false tensile_correction=false tensile_form=-)
+# The shipped scene, or its study twin for a job ending in _study.
+base_of() { if [[ $2 == *_study ]]; then echo "${1%.yaml}_study.yaml"; else echo "$1"; fi; }
 
 # run JOB MODE SCENE ARGS...: MODE is sweep or forced.
 run() {
@@ -68,14 +70,15 @@ for sw in 7.35e-3 4.9e-3; do
   [[ $sw == 4.9e-3 ]] && base=data/scenes/barge_case2_sph_sw4.9e-3.yaml
   for n in 400 800; do add "case2_sw${sw}_n${n}_all" "sweep $base particles=$n (13 frequencies)"; done
   for n in 1600 3384; do add "case2_sw${sw}_n${n}_res" "sweep $base particles=$n --omega 6.52,6.91"; done
+  for n in 400 800; do add "case2_sw${sw}_n${n}_all_study" "the same with the study's scene"; done
 done
 for c in 1 2 3 4; do add "tankB_case${c}_n1200" "forced data/scenes/tankB_lng_case${c}_sph.yaml particles=1200, T/T1 0.8-1.2"; done
+for c in 1 2 3 4; do add "tankB_case${c}_n1200_study" "the same with the study's scene"; done
 add "tankB_case1_n2300" "forced data/scenes/tankB_lng_case1_sph.yaml particles=2300, T/T1 0.8-1.2"
 for w in ghost dynamic mdbc; do
   add "still_tankB_$w" "forced at 1e-6 deg for 100 first-mode periods, walls=$w (bottom pressure, repairs)"
   add "still_case2_$w" "the case-2 tank on the rig at 1e-6 deg for 100 periods, walls=$w"
 done
-for a in 2 6 10; do add "stress_tankB_${a}deg" "forced tankB case 1, ${a} deg, T/T1 0.7-1.3, 200 periods"; done
 
 if [[ "${1:-}" == "--list" || $# -eq 0 ]]; then
   for j in "${jobs[@]}"; do printf '%-28s %s\n' "$j" "${what[$j]}"; done
@@ -86,15 +89,15 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for job in "$@"; do
   case $job in
-    case2_sw*_n*_all|case2_sw*_n*_res)
+    case2_sw*_n*_all|case2_sw*_n*_res|case2_sw*_n*_all_study)
       sw=${job#case2_sw}; sw=${sw%%_*}; n=${job#*_n}; n=${n%%_*}
       base=data/scenes/barge_case2_sph.yaml
       [[ $sw == 4.9e-3 ]] && base=data/scenes/barge_case2_sph_sw4.9e-3.yaml
-      scene "$base" "$tmp/s.yaml" "${ROBUST[@]}" particles="$n"
+      scene "$(base_of "$base" "$job")" "$tmp/s.yaml" particles="$n"
       if [[ $job == *_res ]]; then run "$job" sweep "$tmp/s.yaml" --omega 6.52,6.91; else run "$job" sweep "$tmp/s.yaml"; fi ;;
     tankB_case*_n*)
-      c=${job#tankB_case}; c=${c%%_*}; n=${job##*_n}
-      scene "data/scenes/tankB_lng_case${c}_sph.yaml" "$tmp/s.yaml" "${ROBUST[@]}" particles="$n"
+      c=${job#tankB_case}; c=${c%%_*}; n=${job#*_n}; n=${n%%_*}
+      scene "$(base_of "data/scenes/tankB_lng_case${c}_sph.yaml" "$job")" "$tmp/s.yaml" particles="$n"
       python3 - "$tmp/s.yaml" <<'EOF'
 import sys, yaml
 p = sys.argv[1]; s = yaml.safe_load(open(p))
@@ -106,7 +109,7 @@ EOF
       w=${job##*_}
       src=data/scenes/tankB_lng_case1_sph.yaml
       [[ $job == still_case2_* ]] && src=data/scenes/barge_case2_sph.yaml
-      scene "$src" "$tmp/s.yaml" "${ROBUST[@]}" walls="$w" particles=1200
+      scene "$src" "$tmp/s.yaml" walls="$w" particles=1200
       python3 - "$tmp/s.yaml" <<'EOF'
 import math, sys, yaml
 p = sys.argv[1]; s = yaml.safe_load(open(p))
@@ -114,16 +117,6 @@ s.pop("ship", None); s.pop("waves", None); s.pop("sweep", None)
 t = s["tank"]; B, d = t["breadth"], t["depth"]
 k = math.pi / B; w1 = math.sqrt(9.81 * k * math.tanh(k * d))
 s["forced"] = {"omega": [w1], "amplitude_deg": 1e-6, "periods": 100, "ramp_periods": 0}
-yaml.safe_dump(s, open(p, "w"), sort_keys=False)
-EOF
-      run "$job" forced "$tmp/s.yaml" ;;
-    stress_tankB_*)
-      a=${job#stress_tankB_}; a=${a%deg}
-      scene data/scenes/tankB_lng_case1_sph.yaml "$tmp/s.yaml" "${ROBUST[@]}" particles=1200
-      python3 - "$tmp/s.yaml" "$a" <<'EOF'
-import sys, yaml
-p, a = sys.argv[1], float(sys.argv[2]); s = yaml.safe_load(open(p))
-s["forced"].update({"period_ratios": [0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.3], "amplitude_deg": a, "periods": 200})
 yaml.safe_dump(s, open(p, "w"), sort_keys=False)
 EOF
       run "$job" forced "$tmp/s.yaml" ;;

@@ -1,3 +1,8 @@
+# Issue 16's robust SPH settings (docs/sph.md "Robust defaults"): mDBC wall
+# particles, Wendland kernel, delta-SPH (delta = 0.1), particle shifting (Lind
+# et al. 2012), out-of-band repair, symplectic integrator (C_f = 0.2), no XSPH,
+# no tensile correction; the study's own settings, described below, are in
+# barge_case2_sph_sw4.9e-3_study.yaml.
 # Case 2 of docs/roll-model.md section 3 ("small depth", h/B = 0.168, the typical
 # anti-roll tank: 2 % of the displacement, first sloshing frequency about
 # 6.69 rad/s, tuned to the roll resonance) with the embedded SPH tank; the
@@ -20,16 +25,17 @@ tank:
   sph:
     particles: 3384
     h_over_dx: 1.28
-    kernel: cubic
-    walls: ghost
     sound_speed: 10
     viscosity: artificial
     alpha: 0.01
-    xsph: false   # the study used XSPH; see above
-    tensile_correction: true
-    tensile_form: simplified  # the study's form (zeta = 0.01); Monaghan's eps_t = 0.2 blows up gentle sloshing (docs/sph.md)
-    integrator: predictor-corrector
-    courant: 0.15
+    kernel: wendland
+    walls: mdbc
+    density: delta
+    delta: 0.1
+    shifting: lind
+    out_of_band: repair
+    integrator: symplectic
+    courant: 0.2
     moment_method: kinematic
 waves: {steepness: 4.9e-3, ramp_periods: 10}
 sweep:

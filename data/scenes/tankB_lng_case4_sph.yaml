@@ -1,3 +1,8 @@
+# Issue 16's robust SPH settings (docs/sph.md "Robust defaults"): mDBC wall
+# particles, Wendland kernel, delta-SPH (delta = 0.1), particle shifting (Lind
+# et al. 2012), out-of-band repair, symplectic integrator (C_f = 0.2), no XSPH,
+# no tensile correction; the study's own settings, described below, are in
+# tankB_lng_case4_sph_study.yaml.
 # Reference tank B (docs/forced-rig.md section 4), case 4: section of an LNG membrane tank,
 # model scale 1/50, 900 x 508 mm, 62 mm long, water depth 483 mm, rolled 4 deg
 # about the centre of its bottom (SPHERIC test 10). Settings of the reference
@@ -18,18 +23,17 @@ tank:
   bottom_z: 0.0           # axis at the centre of the bottom
   sph:
     particles: 9300
-    kernel: gaussian
-    walls: ghost
-    density: mls
-    mls_interval: 20
-    integrator: rk4
-    courant: 2.0
     sound_speed: 15
     viscosity: cleary
     kinematic_viscosity: 0.0001458
-    tensile_correction: true
-    tensile_form: simplified  # the study's form (zeta = 0.01); Monaghan's eps_t = 0.2 runs away in gentle sloshing (docs/sph.md)
-    xsph: false
+    kernel: wendland
+    walls: mdbc
+    density: delta
+    delta: 0.1
+    shifting: lind
+    out_of_band: repair
+    integrator: symplectic
+    courant: 0.2
     moment_method: kinematic
     sensor_length: 0.0171
     sensors_left: [0.483]

@@ -31,11 +31,45 @@ TEST_CASE("Shipped SPH scenes give the reference study's particle counts", "[sph
   for (const Case c : {Case{"tankA_antiroll_sph.yaml", 2541}, Case{"tankB_lng_case1_sph.yaml", 9300},
                        Case{"tankB_lng_case2_sph.yaml", 9300}, Case{"tankB_lng_case3_sph.yaml", 9300},
                        Case{"tankB_lng_case4_sph.yaml", 9300}, Case{"bench_tankB_dp5mm.yaml", 3114},
-                       Case{"bench_barge_case1_tank.yaml", 3200}}) {
+                       Case{"bench_barge_case1_tank.yaml", 3200}, Case{"tankB_lng_case1_sph_study.yaml", 9300},
+                       Case{"tankB_lng_case2_sph_study.yaml", 9300}, Case{"tankB_lng_case3_sph_study.yaml", 9300},
+                       Case{"tankB_lng_case4_sph_study.yaml", 9300}}) {
     const SphTankSettings s = read_scene_tank(c.file);
     const SphSystem sys(s.sph);
     INFO(c.file << ": " << sys.fluid().size() << " fluid particles");
     CHECK(std::abs(sys.fluid().size() / c.particles - 1.0) < 0.02);
+  }
+}
+
+TEST_CASE("Shipped case-2 and tank-B scenes run the robust settings and their study twins the study's", "[sph][scene]") {
+  // docs/sph.md "Robust defaults". The barge scenes' tank is read as on the rig (their ship is not loaded here).
+  auto tank_of = [](const std::string& file) {
+    slosh::SceneSection scene = slosh::SceneSection::load_file(std::string(SLOSH_SOURCE_DIR) + "/data/scenes/" + file);
+    slosh::SceneSection tank = scene.section("tank");
+    REQUIRE(tank.choice("model", {"sph"}) == "sph");
+    slosh::ShipSite rig;
+    rig.on_ship = false;
+    return slosh::read_sph_tank_settings(tank, rig).sph;
+  };
+  for (const std::string base : {"barge_case2_sph", "barge_case2_sph_sw4.9e-3", "tankB_lng_case1_sph", "tankB_lng_case2_sph",
+                                 "tankB_lng_case3_sph", "tankB_lng_case4_sph"}) {
+    INFO(base);
+    const SphSettings robust = tank_of(base + ".yaml"), study = tank_of(base + "_study.yaml");
+    CHECK(robust.walls->name() == "mdbc");
+    CHECK(robust.kernel == "wendland");
+    CHECK(robust.density->make()->diffusion_delta() == 0.1);
+    CHECK(robust.shifting->name() == "lind");
+    CHECK(robust.integrator->name() == "symplectic");
+    CHECK(robust.out_of_band->action == OutOfBandAction::Repair);
+    CHECK_FALSE(robust.xsph.on);
+    CHECK_FALSE(robust.tensile.on);
+    CHECK(study.walls->name() == "ghost");
+    CHECK(study.shifting->name() == "none");
+    CHECK(study.tensile.on);
+    // The resolution and the physics of the liquid are the study's in both.
+    CHECK(robust.particles == study.particles);
+    CHECK(robust.sound_speed == study.sound_speed);
+    CHECK(robust.viscosity->name() == study.viscosity->name());
   }
 }
 
