@@ -238,3 +238,19 @@ TEST_CASE("Particle shifting spreads out a clumped layer in the case-2 tank", "[
   CHECK(on < before_on / 10);
   CHECK(off > before_off / 2);
 }
+
+TEST_CASE("Particle shifting gives the same motion bit for bit on 1 and 2 threads", "[sph][shifting]") {
+  // Each particle's shift is summed over its own stencil in cell order, whatever the thread count.
+  auto run = [](int threads) {
+    SphSystem sys(settings("particles: 400, kernel: wendland, walls: mdbc, density: delta, integrator: symplectic, "
+                           "sound_speed: 10, initial_wave: 0.005, shifting: lind, threads: " + std::to_string(threads)));
+    sys.set_motion({0, 0, 0, 0}, {0.1, 0, 0, 0});
+    sys.advance_to(0.1, [](const SphSystem&) {});
+    return sys.fluid();
+  };
+  const ParticleArrays one = run(1), two = run(2);
+  CHECK(one.y == two.y);
+  CHECK(one.z == two.z);
+  CHECK(one.vy == two.vy);
+  CHECK(one.rho == two.rho);
+}
