@@ -34,3 +34,7 @@ target_link_libraries(steady_state_bench PRIVATE shipdynamics multimodal solver)
 add_executable(shallow_water_bench shallow_water_bench.cpp)
 target_link_libraries(shallow_water_bench PRIVATE shipdynamics shallowwater)
 target_compile_definitions(shallow_water_bench PRIVATE SLOSH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Still water with the equilibrium start: a scene's SPH tank at rest (issue 16 item 4).
+add_executable(sph_still_water sph_still_water.cpp)
+target_link_libraries(sph_still_water PRIVATE solver)

@@ -16,8 +16,8 @@ namespace {
 /// state (the boundary arrays), integrated by its integrator.
 class DynamicBoundaryParticles final : public Walls {
  public:
-  DynamicBoundaryParticles(TankGeometry g, Real dx, int layers, Real rho0, Real mass)
-      : geo_(g), dx_(dx), layers_(layers), rho0_(rho0), mass_(mass) {}
+  DynamicBoundaryParticles(TankGeometry g, Real dx, int layers, Real mass, std::function<Real(Real, Real)> rest)
+      : geo_(g), dx_(dx), layers_(layers), mass_(mass), rest_density_(std::move(rest)) {}
   std::string name() const override { return "dynamic"; }
   ParticleArrays initial_boundary() const override;
   void add_sources(const ParticleArrays& fluid, const std::vector<Real>& fluid_p, const ParticleArrays& boundary,
@@ -29,7 +29,8 @@ class DynamicBoundaryParticles final : public Walls {
   TankGeometry geo_;
   Real dx_;
   int layers_;
-  Real rho0_, mass_;
+  Real mass_;
+  std::function<Real(Real, Real)> rest_density_;  // the hydrostatic start (WallContext::rest_density)
 };
 
 /// Key `boundary_layers` (default 1).
@@ -38,7 +39,7 @@ struct DynamicBoundaryParams final : WallParams {
   std::string name() const override { return "dynamic"; }
   int layers(const WallContext&) const override { return rows; }
   std::unique_ptr<Walls> make(const WallContext& c) const override {
-    return std::make_unique<DynamicBoundaryParticles>(c.geometry, c.dx, rows, c.rho0, c.particle_mass);
+    return std::make_unique<DynamicBoundaryParticles>(c.geometry, c.dx, rows, c.particle_mass, c.rest_density);
   }
 };
 
@@ -55,7 +56,7 @@ ParticleArrays DynamicBoundaryParticles::initial_boundary() const {
     particles.y[i] = ys[i];
     particles.z[i] = zs[i];
     particles.vy[i] = particles.vz[i] = 0.0;
-    particles.rho[i] = rho0_;
+    particles.rho[i] = rest_density_(ys[i], zs[i]);  // hydrostatic under the liquid, so the walls start in equilibrium
   }
   return particles;
 }

@@ -15,6 +15,27 @@ namespace slosh {
 
 namespace {
 constexpr int kMaxParticles = 2000000;  // fluid particles of one tank (about 1 GB of state and neighbour lists)
+
+/// `initial_liquid: {box: [y0, y1, z0, z1]}`: y in the tank frame, z above
+/// the bottom (as `depth` and the side sensors), inside the tank, non-empty.
+sph::LiquidBox read_liquid_box(SceneSection& sph, double breadth, double height) {
+  SceneSection il = sph.section("initial_liquid");
+  const std::vector<double> v = il.numbers("box", Range::position(), "m");
+  if (v.size() != 4) il.fail("box", "four numbers [y0, y1, z0, z1] (m), got " + std::to_string(v.size()));
+  const sph::LiquidBox b{v[0], v[1], v[2], v[3]};
+  if (!(b.y0 < b.y1) || !(b.z0 < b.z1)) il.fail("box", "a non-empty box, y0 < y1 and z0 < z1");
+  if (b.y0 < -0.5 * breadth || b.y1 > 0.5 * breadth)
+    il.fail("box", "y0, y1 inside the tank's breadth [" + std::to_string(-0.5 * breadth) + ", " +
+                       std::to_string(0.5 * breadth) + "] m (tank frame, 0 on the centre line)");
+  if (b.z0 < 0.0 || b.z1 >= height)
+    il.fail("box", "z0 >= 0 and z1 below the roof, " + std::to_string(height) + " m above the bottom");
+  il.finish();
+  return b;
+}
+
+double liquid_width(const sph::SphSettings& s) {
+  return s.initial_liquid.given() ? s.initial_liquid.y1 - s.initial_liquid.y0 : s.breadth;
+}
 }  // namespace
 
 sph::SphTankSettings read_sph_tank_settings(SceneSection& tank, const ShipSite& site) {
@@ -24,13 +45,22 @@ sph::SphTankSettings read_sph_tank_settings(SceneSection& tank, const ShipSite& 
   s.breadth = tank.number("breadth", Range::length(), "m");
   out.length = tank.number("length", Range::length(), "m");
   s.height = tank.number("height", Range::length(), "m");
-  s.depth = tank.number("depth", Range::length(), "m");
-  if (s.depth >= s.height) tank.fail("depth", "a liquid depth below the tank height " + std::to_string(s.height) + " m");
+  SceneSection p = tank.optional_section("sph");
+  if (p.has("initial_liquid")) {
+    // A liquid region other than the full-width layer (docs/sph.md "Initial
+    // liquid"); the depth is then that of the layer it would settle to.
+    if (tank.has("depth")) tank.fail("depth", "no depth with sph.initial_liquid (the depth follows from its box: area / breadth)");
+    s.initial_liquid = read_liquid_box(p, s.breadth, s.height);
+    const sph::LiquidBox& b = s.initial_liquid;
+    s.depth = (b.y1 - b.y0) * (b.z1 - b.z0) / s.breadth;
+  } else {
+    s.depth = tank.number("depth", Range::length(), "m");
+    if (s.depth >= s.height) tank.fail("depth", "a liquid depth below the tank height " + std::to_string(s.height) + " m");
+  }
   s.bottom_z = tank.number("bottom_z", site.on_ship ? -0.5 * s.depth : 0.0, Range::position(), "m");
   check_tank_in_hull(tank, site, s.bottom_z, s.height);
   s.rho0 = tank.number("liquid_density", site.rho, Range::liquid_density(), "kg/m^3");
 
-  SceneSection p = tank.optional_section("sph");
   // Each piece of the method: its name, then that variant's own keys
   // (VariantRegistry.hpp); keys of other variants stay unread and finish()
   // reports them.
@@ -43,16 +73,16 @@ sph::SphTankSettings read_sph_tank_settings(SceneSection& tank, const ShipSite& 
   s.xsph.on = p.flag("xsph", false);
   if (s.xsph.on) s.xsph.eps = p.number("xsph_epsilon", 0.5, Range::between(0.0, 1.0), "-");
   if (p.flag("tensile_correction", false)) s.tensile = *sph::tensile_form_registry().read(p, "tensile_form", "monaghan");
-  s.sound_speed = p.number("sound_speed", 20.0 * std::sqrt(s.g * s.depth), Range::positive_up_to(1e4), "m/s");
+  s.sound_speed = p.number("sound_speed", 20.0 * std::sqrt(s.g * s.liquid_height()), Range::positive_up_to(1e4), "m/s");
   if (p.has("particles") && p.has("spacing"))
     p.fail("spacing", "either 'particles' or 'spacing', not both");
   if (p.has("spacing"))
-    s.spacing = p.number("spacing", Range{0.0, 0.5 * s.depth, true, false}, "m");
+    s.spacing = p.number("spacing", Range{0.0, 0.5 * std::min(s.liquid_height(), liquid_width(s)), true, false}, "m");
   else
     s.particles = p.integer("particles", 3000, Range::between(16, kMaxParticles));
   if (s.spacing > 0) {
     // The particle count a spacing implies, bounded like `particles` (memory).
-    const double n = std::round(s.breadth / s.spacing) * std::round(s.depth / s.spacing);
+    const double n = std::round(liquid_width(s) / s.spacing) * std::round(s.liquid_height() / s.spacing);
     if (n > kMaxParticles || n < 16)
       p.fail("spacing", "a spacing that gives 16 to " + std::to_string(kMaxParticles) + " fluid particles, got " +
                             std::to_string(n));
@@ -66,6 +96,8 @@ sph::SphTankSettings read_sph_tank_settings(SceneSection& tank, const ShipSite& 
   s.resort_interval = p.integer("resort_interval", 50, Range::between(0, 1000000));
   s.density_band = p.number("density_band", 0.3, Range{0.0, 1.0, true, false}, "-");
   s.out_of_band = sph::out_of_band_registry().read(p, "out_of_band", "repair");
+  if (s.initial_liquid.given() && p.has("initial_wave"))
+    p.fail("initial_wave", "a full-width layer for the standing wave (not with initial_liquid)");
   s.initial_wave = p.number("initial_wave", 0.0, Range::between(-0.5 * s.depth, 0.5 * s.depth), "m");
   // Wall pressure sensors (positions along the wall: height above the bottom
   // on the side walls, y on the bottom and roof) and free-surface probes.
@@ -95,6 +127,13 @@ sph::SphTankSettings read_sph_tank_settings(SceneSection& tank, const ShipSite& 
     if (out.snapshot_base.empty()) snap.fail("file", "a file name (without extension)");
     out.snapshot_interval = snap.number("interval", Range::positive(), "s");
     snap.finish();
+  }
+  if (p.has("settling")) {
+    // The equilibrium start's damped settling phase (docs/sph.md "Equilibrium start").
+    SceneSection st = p.section("settling");
+    out.settling_duration = st.number("duration", Range::duration(), "s");
+    out.settling_damping_time = st.number("damping_time", 0.1 * out.settling_duration, Range::positive_up_to(1e6), "s");
+    st.finish();
   }
   if (p.has("probes")) out.probes_y = p.numbers("probes", Range::between(-0.5 * s.breadth, 0.5 * s.breadth), "m");
   p.finish();

@@ -27,11 +27,20 @@ struct XsphParams {
   Real eps = 0.5;    ///< scene key `xsph_epsilon`
 };
 
+/// The region the liquid fills at the start (docs/sph.md "Initial liquid"):
+/// y across the tank (tank frame, 0 on the centre line), z as height above
+/// the bottom, m. Not given (y1 <= y0): the full-width layer of `depth`.
+struct LiquidBox {
+  Real y0 = 0, y1 = 0, z0 = 0, z1 = 0;
+  bool given() const { return y1 > y0; }
+};
+
 struct SphSettings {
   // Tank and liquid
   Real breadth = 1.0;       ///< m, B
   Real height = 1.0;        ///< m, wall height (the roof closes the tank)
-  Real depth = 0.5;         ///< m, still-water depth
+  Real depth = 0.5;         ///< m, still-water depth (with initial_liquid: its area / breadth, the layer it settles to)
+  LiquidBox initial_liquid;  ///< the liquid's initial region; not given: 0 < z < depth across the breadth
   Real bottom_z = -0.25;    ///< m, height of the bottom's centre above the roll axis
   Real rho0 = 1000.0;       ///< kg/m^3
   Real g = 9.81;            ///< m/s^2
@@ -58,6 +67,9 @@ struct SphSettings {
   Real density_band = 0.3;                   ///< allowed |rho/rho0 - 1| (the peer code drops particles outside 700-1300 kg/m^3)
   std::shared_ptr<const OutOfBandParams> out_of_band;  ///< what happens beyond the band; null: repair
   Real initial_wave = 0.0;                   ///< m, amplitude a of a free mode-1 standing wave, flat at t = 0
+
+  /// Height of the liquid at the start (m): the depth, or the initial box's (its fastest flow scales with sqrt(g H)).
+  Real liquid_height() const { return initial_liquid.given() ? initial_liquid.z1 - initial_liquid.z0 : depth; }
 };
 
 }  // namespace slosh::sph

@@ -11,7 +11,7 @@
 namespace slosh::sph {
 namespace {
 
-Real default_sound_speed(const SphSettings& s) { return 20.0 * std::sqrt(s.g * s.depth); }
+Real default_sound_speed(const SphSettings& s) { return 20.0 * std::sqrt(s.g * s.liquid_height()); }
 
 }  // namespace
 
@@ -24,25 +24,37 @@ SphSystem::SphSystem(const SphSettings& s)
   geo_.z_bottom = s.bottom_z;
   geo_.z_roof = s.bottom_z + s.height;
 
-  // Square lattice filling B x d: nb columns, nd rows (spacing adjusted so the
-  // lattice fills the liquid's rectangle exactly).
+  // The liquid's initial region: the box of sph.initial_liquid, or the
+  // full-width layer of the depth (y_lo..y_lo + width, z_lo..z_lo + height above the bottom).
+  const LiquidBox& box = s.initial_liquid;
+  if (box.given() && !(box.y0 >= geo_.y_left && box.y1 <= geo_.y_right && box.z0 >= 0.0 && box.z1 < s.height &&
+                       box.y0 < box.y1 && box.z0 < box.z1))
+    throw std::invalid_argument("SPH tank: the initial liquid box must be non-empty and inside the tank");
+  const Real y_lo = box.given() ? box.y0 : geo_.y_left, width = box.given() ? box.y1 - box.y0 : s.breadth;
+  const Real z_lo = box.given() ? box.z0 : 0.0, height = s.liquid_height();
+  // Square lattice filling the region: nb columns, nd rows (spacing adjusted
+  // so the lattice fills the region's rectangle exactly).
   int nb = 0, nd = 0;
   if (s.spacing > 0.0) {
-    nb = std::max(1, static_cast<int>(std::lround(s.breadth / s.spacing)));
-    nd = std::max(1, static_cast<int>(std::lround(s.depth / s.spacing)));
+    nb = std::max(1, static_cast<int>(std::lround(width / s.spacing)));
+    nd = std::max(1, static_cast<int>(std::lround(height / s.spacing)));
   } else {
     if (s.particles < 4) throw std::invalid_argument("SPH tank: give a spacing or at least 4 particles");
-    const Real d0 = std::sqrt(s.breadth * s.depth / s.particles);
-    nb = std::max(1, static_cast<int>(std::lround(s.breadth / d0)));
+    const Real d0 = std::sqrt(width * height / s.particles);
+    nb = std::max(1, static_cast<int>(std::lround(width / d0)));
     nd = std::max(1, static_cast<int>(std::lround(static_cast<Real>(s.particles) / nb)));
   }
-  const Real dxy = s.breadth / nb, dxz = s.depth / nd;
+  const Real dxy = width / nb, dxz = height / nd;
   dx_ = std::sqrt(dxy * dxz);
   h_ = s.h_over_dx * dx_;
   const std::size_t n = static_cast<std::size_t>(nb) * static_cast<std::size_t>(nd);
   ParticleArrays& fluid = state_.fluid;
   fluid.resize(n);
-  fluid.mass = s.rho0 * s.breadth * s.depth / static_cast<Real>(n);  // total liquid mass exact
+  fluid.mass = s.rho0 * width * height / static_cast<Real>(n);  // total liquid mass exact
+  // The hydrostatic start (docs/sph.md "Equilibrium start"): the pressure
+  // rho0 g (z_s - z) below the region's top z_s, the density from the
+  // equation of state, rho = rho0 (1 + rho0 g (z_s - z) / B)^(1/gamma).
+  const Real z_surface = geo_.z_bottom + (box.given() ? box.z1 : s.depth);
   // Optional free standing wave of mode 1 (linear theory, docs/multimodal.md section 0):
   // started at the instant its surface is flat, so the hydrostatic pressure is
   // exact and the velocity is grad of
@@ -54,14 +66,14 @@ SphSystem::SphSystem(const SphSettings& s)
   for (int j = 0; j < nd; ++j)
     for (int i = 0; i < nb; ++i) {
       const std::size_t a = static_cast<std::size_t>(j) * nb + i;
-      const Real y = geo_.y_left + (i + 0.5) * dxy;
-      const Real z = geo_.z_bottom + (j + 0.5) * dxz;
+      const Real y = y_lo + (i + 0.5) * dxy;
+      const Real z = geo_.z_bottom + (z_lo + (j + 0.5) * dxz);
       const Real ky = k1 * (y - geo_.y_left), kz = k1 * (z - geo_.z_bottom);
       fluid.y[a] = y;
       fluid.z[a] = z;
       fluid.vy[a] = -A * k1 * std::sin(ky) * std::cosh(kz) / ch;
       fluid.vz[a] = A * k1 * std::cos(ky) * std::sinh(kz) / ch;
-      fluid.rho[a] = eos_.density(s.rho0 * s.g * (geo_.z_bottom + s.depth - z));  // hydrostatic
+      fluid.rho[a] = eos_.density(s.rho0 * s.g * (z_surface - z));  // hydrostatic
     }
 
   // The pieces, each from its own parameters (a null piece: the family's default).
@@ -77,8 +89,17 @@ SphSystem::SphSystem(const SphSettings& s)
   }
   force_ = make_force_model(s.kernel, *set_.viscosity, PairConstants{h_, s.rho0, eos_.sound_speed()});
   queries_ = make_kernel_queries(s.kernel, h_);
-  const WallContext wall_context{geo_,    h_,         force_->support(), dx_, eos_.sound_speed(),
-                                 s.rho0, fluid.mass, queries_.get()};
+  // At rest, a point of the wall lattice beside or below the liquid's region
+  // (its coordinate along the wall clamped into the tank) carries the
+  // hydrostatic density of the region's column; elsewhere rho0.
+  const Real y_hi = y_lo + width;
+  auto rest_density = [geo = geo_, eos = eos_, y_lo, y_hi, z_surface, rho0 = s.rho0, g = s.g](Real y, Real z) {
+    const Real yc = std::min(geo.y_right, std::max(geo.y_left, y));
+    if (yc < y_lo - 1e-12 || yc > y_hi + 1e-12 || z >= z_surface) return rho0;
+    return eos.density(rho0 * g * (z_surface - z));
+  };
+  const WallContext wall_context{geo_,   h_,         force_->support(), dx_,         eos_.sound_speed(),
+                                 s.rho0, fluid.mass, queries_.get(),    rest_density};
   walls_ = set_.walls->make(wall_context);
   state_.boundary = walls_->initial_boundary();
   density_ = set_.density->make();
@@ -115,6 +136,23 @@ void SphSystem::start_at(const RollMotion& m) {
   state_.t = m.t;
   const bool moved = constrain();
   evaluate_at(m.t, moved);
+}
+
+void SphSystem::settle(const RollMotion& m, Real duration, Real damping_time) {
+  start_at(RollMotion{m.t, m.phi, 0.0, 0.0});
+  Real t_prev = m.t;
+  advance_to(m.t + duration, [&t_prev, damping_time](SphSystem& s) {
+    // Applied between steps: the next step starts from the rates of the
+    // undamped velocities (their viscous part only: the frame is at rest).
+    const Real f = std::exp(-(s.state_.t - t_prev) / damping_time);
+    t_prev = s.state_.t;
+    ParticleArrays& fl = s.state_.fluid;
+    for (std::size_t i = 0; i < fl.size(); ++i) fl.vy[i] *= f, fl.vz[i] *= f;
+  });
+  // The run starts at m.t, and the out-of-band window with it.
+  state_.period_start = m.t;
+  state_.period_count = 0;
+  start_at(m);
 }
 
 void SphSystem::set_state(const SphState& s) {

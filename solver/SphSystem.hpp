@@ -134,6 +134,13 @@ class SphSystem {
 
   /// Starts from the current state at motion m (the time and the frame jump to m).
   void start_at(const RollMotion& m);
+  /// The damped settling phase of the equilibrium start (docs/sph.md
+  /// "Equilibrium start"): steps the liquid for `duration` seconds with the
+  /// tank held at rest at m.phi (no roll rate, no roll acceleration: the
+  /// excitation does not advance), multiplying every fluid velocity by
+  /// exp(-dt / damping_time) after each step; then the time goes back to m.t.
+  /// Repairs, exclusions and steps count as in a run.
+  void settle(const RollMotion& m, Real duration, Real damping_time);
   /// The motion over the next interval; advance_to() interpolates inside it.
   void set_motion(const RollMotion& a, const RollMotion& b) { state_.motion.set(a, b); }
   /// Sub-steps to t_end (Courant steps, the last ones shortened to land on

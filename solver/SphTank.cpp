@@ -85,6 +85,8 @@ void SphTank::do_advance(const slosh::RollMotion& a, const slosh::RollMotion& b)
     next_snapshot_ = set_.snapshot_interval;
   }
   if (!rec_.started) {
+    // The equilibrium start's settling phase, at rest at the first motion's angle.
+    if (set_.settling_duration > 0) sys_.settle(a, set_.settling_duration, set_.settling_damping_time);
     sys_.start_at(a);
     rec_.last_h = sys_.measure().angular_momentum;
     // The trapezoid's left end: the pressure in the frame the run starts in.

@@ -44,6 +44,9 @@ struct SphTankSettings {
   Real length = 1.0;              ///< m, tank length along x (2-D results are multiplied by it)
   Real coupling_interval = 0.01;  ///< s, longest interval between advance() calls
   MomentMethod moment_method = MomentMethod::Kinematic;
+  /// The damped settling phase before the first advance (SphSystem::settle;
+  /// scene key `sph.settling`): seconds, 0 for none, and the damping time.
+  Real settling_duration = 0.0, settling_damping_time = 0.0;
 };
 
 /// What the tank measured and accumulated besides the particles (part of its state).

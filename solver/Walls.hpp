@@ -16,6 +16,7 @@
 #include "solver/TankFrame.hpp"
 #include "solver/VariantRegistry.hpp"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,6 +33,10 @@ struct WallContext {
   Real rho0 = 1000.0;        ///< kg/m^3
   Real particle_mass = 0.0;  ///< kg/m, of a fluid particle
   const KernelQueries* kernel = nullptr;  ///< the scene's kernel (owned by the system, outlives the walls)
+  /// kg/m^3, the density at rest at a point of the wall lattice: hydrostatic
+  /// below the liquid's initial region, rho0 elsewhere (docs/sph.md
+  /// "Equilibrium start"); the initial density of wall particles that carry one.
+  std::function<Real(Real y, Real z)> rest_density;
 };
 
 /// Buffers a wall treatment may use within one add_sources() call (scratch of the system).
