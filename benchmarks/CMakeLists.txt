@@ -38,3 +38,7 @@ target_compile_definitions(shallow_water_bench PRIVATE SLOSH_SOURCE_DIR="${PROJE
 # Still water with the equilibrium start: a scene's SPH tank at rest (issue 16 item 4).
 add_executable(sph_still_water sph_still_water.cpp)
 target_link_libraries(sph_still_water PRIVATE solver)
+
+# Dam break: surge front against Koshizuka & Oka (1996) (validation/README.md "Dam break").
+add_executable(sph_dambreak sph_dambreak.cpp)
+target_link_libraries(sph_dambreak PRIVATE solver)

@@ -44,6 +44,8 @@ set(sph_tests
   sph/test_sph_out_of_band.cpp
   sph/test_sph_mdbc.cpp
   sph/test_sph_equilibrium.cpp
+  sph/test_sph_dambreak.cpp
+  sph/test_sph_corner.cpp
   sph/test_sph_shifting.cpp
 )
 
