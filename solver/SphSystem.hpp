@@ -18,6 +18,7 @@
 #include "solver/Integrators.hpp"
 #include "solver/KernelQueries.hpp"
 #include "solver/ParticleArrays.hpp"
+#include "solver/ParticleShifting.hpp"
 #include "solver/SourceParticles.hpp"
 #include "solver/SphSettings.hpp"
 #include "solver/TankFrame.hpp"
@@ -78,6 +79,7 @@ struct SphScratch {
   PairLoopScratch pair;      ///< the pair loop's accumulators and partner lists
   StageScratch stages;       ///< the integrator's stage copies
   WallScratch walls;         ///< the wall treatment's buffers
+  ShiftingScratch shifting;  ///< particle shifting's buffers
   std::vector<std::size_t> perm;
   std::vector<Real> reorder, density;
   /// The pair scratch's partner lists belong to the sources of state.last at
@@ -128,9 +130,17 @@ class SphSystem {
   const Integrator& integrator() const { return *integrator_; }
   const Walls& walls() const { return *walls_; }
   const DensityTreatment& density_treatment() const { return *density_; }
+  const ParticleShifting& shifting() const { return *shifting_; }
 
   /// Starts from the current state at motion m (the time and the frame jump to m).
   void start_at(const RollMotion& m);
+  /// The damped settling phase of the equilibrium start (docs/sph.md
+  /// "Equilibrium start"): steps the liquid for `duration` seconds with the
+  /// tank held at rest at m.phi (no roll rate, no roll acceleration: the
+  /// excitation does not advance), multiplying every fluid velocity by
+  /// exp(-dt / damping_time) after each step; then the time goes back to m.t.
+  /// Repairs, exclusions and steps count as in a run.
+  void settle(const RollMotion& m, Real duration, Real damping_time);
   /// The motion over the next interval; advance_to() interpolates inside it.
   void set_motion(const RollMotion& a, const RollMotion& b) { state_.motion.set(a, b); }
   /// Sub-steps to t_end (Courant steps, the last ones shortened to land on
@@ -203,6 +213,7 @@ class SphSystem {
   std::unique_ptr<Walls> walls_;
   std::unique_ptr<DensityTreatment> density_;
   std::unique_ptr<Integrator> integrator_;
+  std::unique_ptr<ParticleShifting> shifting_;
   PairSettings pair_;  // g is set per evaluation, in a copy
   Real period_ = 0;    // s, T1 = 2 pi / omega_1 (the window of the out-of-band limit)
 
