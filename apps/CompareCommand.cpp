@@ -3,11 +3,14 @@
 #include "apps/ResultFiles.hpp"
 #include "apps/Signals.hpp"
 #include "apps/ResultTables.hpp"
+#include "apps/Shard.hpp"
 #include "shipdynamics/Sweep.hpp"
+#include "shipdynamics/SweepRecord.hpp"
 
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -16,13 +19,16 @@ namespace slosh::app {
 
 namespace {
 const char* kHelp =
-    "usage: slosh compare SCENE1 SCENE2 [SCENE3 ...] [--labels L1,L2,...] [--omega W1,...] [--jobs J] [--out DIR]\n"
+    "usage: slosh compare SCENE1 SCENE2 [SCENE3 ...] [--labels L1,L2,...] [--omega W1,...] [--jobs J] [--shard K/N] [--out DIR]\n"
     "Sweeps every scene over the same frequencies (--omega, else the first scene's\n"
     "sweep.omega) and writes DIR/compare.csv: omega, then per scene\n"
     "LABEL_roll_amplitude_deg and LABEL_periodic, and for every scene after the\n"
     "first LABEL_reduction = 1 - phi_LABEL / phi_FIRST (the roll reduction\n"
     "against the first scene, e.g. the ballast condition). Each scene's own\n"
-    "sweep.csv goes to DIR/LABEL/. Plot with tools/plot_roll.py DIR/roll.png DIR/compare.csv.\n";
+    "sweep.csv goes to DIR/LABEL/. Plot with tools/plot_roll.py DIR/roll.png DIR/compare.csv.\n"
+    "--shard K/N runs only tasks j (scene s, frequency i: j = s x frequencies + i)\n"
+    "with j mod N = K-1 and writes DIR/compare.shard alone, for `slosh merge`; under\n"
+    "mpirun or srun the tasks run as an MPI task farm and rank 0 writes the files.\n";
 
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
@@ -58,7 +64,8 @@ std::string stem(const std::string& path) {
 int cmd_compare(const Args& a) {
   if (a.help()) return std::fputs(kHelp, stdout), kOk;
   return guarded("compare", [&] {
-    a.allow_many({"labels", "omega", "jobs", "out"}, 2);
+    a.allow_many({"labels", "omega", "jobs", "out", "shard"}, 2);
+    if (const auto s = a.get("shard")) ShardSpec::parse(*s);  // a bad --shard is refused before anything is read
     check_output_path(a.out_dir());  // a bad --out is refused before anything is read or computed
     std::vector<RollScene> scenes;
     for (const auto& p : a.positional()) scenes.push_back(load(p));
@@ -78,15 +85,38 @@ int cmd_compare(const Args& a) {
     if (jobs == 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
     const std::string dir = a.out_dir();
-    const OutputFolder folder(dir, "compare");  // checked, created and locked before computing
+    // Tasks scene x frequency (s * frequencies + i): all here, a shard, the MPI farm or a merge (apps/Shard.hpp).
+    const std::size_t nf = omegas.size();
+    TaskSplit split(a, "compare", scenes.size() * nf, {"labels", "omega"});
+    std::vector<std::string> texts;
+    for (const auto& sc : scenes) texts.push_back(scene_yaml(sc));
+    split.check_scenes(texts);
+    std::optional<OutputFolder> folder;  // checked, created and locked before computing
+    if (split.writes_results() || split.mode() == TaskSplit::Mode::Shard) folder.emplace(dir, "compare");
     const InterruptGuard guard("compare");
     std::vector<std::vector<SweepPoint>> all;
-    for (std::size_t s = 0; s < scenes.size(); ++s) {
-      std::size_t done = 0;
-      all.push_back(run_sweep(scenes[s], omegas, jobs, [&](std::size_t, const SweepPoint& p) {
-        std::fprintf(stderr, "compare %s %zu/%zu: omega %.4g rad/s, roll %.5g deg (%.2f s)\n", labels[s].c_str(),
-                     ++done, omegas.size(), p.result.omega, p.result.steady_state.amplitude * 180 / M_PI, p.wall_s);
-      }));
+    std::vector<std::size_t> done(scenes.size(), 0);
+    auto report = [&](std::size_t s, const SweepPoint& p) {
+      std::fprintf(stderr, "compare %s %zu/%zu: omega %.4g rad/s, roll %.5g deg (%.2f s)\n", labels[s].c_str(),
+                   ++done[s], omegas.size(), p.result.omega, p.result.steady_state.amplitude * 180 / M_PI, p.wall_s);
+    };
+    if (split.mode() == TaskSplit::Mode::Here) {
+      for (std::size_t s = 0; s < scenes.size(); ++s)
+        all.push_back(run_sweep(scenes[s], omegas, jobs, [&](std::size_t, const SweepPoint& p) { report(s, p); }));
+    } else {
+      all.assign(scenes.size(), std::vector<SweepPoint>(nf));
+      const std::vector<std::string> results = split.run(
+          [&](std::size_t j) { return point_bytes(sweep_point(scenes[j / nf], omegas[j % nf])); },
+          [&](std::size_t j, const std::string& b) {
+            all[j / nf][j % nf] = point_from_bytes(b, "compare task");
+            report(j / nf, all[j / nf][j % nf]);
+          },
+          [&](std::size_t j) { return "scene " + labels[j / nf] + " at omega " + num(omegas[j % nf]) + " rad/s"; });
+      if (split.mode() == TaskSplit::Mode::Shard) {
+        split.write_record(dir, texts, results);
+        return kOk;
+      }
+      if (!split.writes_results()) return kOk;  // an MPI worker: rank 0 writes the files
     }
 
     std::vector<CompareRow> rows;

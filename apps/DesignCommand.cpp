@@ -119,7 +119,7 @@ struct Study {
       c.peak_deg = 0;
       for (const SweepPoint& p : pts) {
         c.omega.push_back(p.result.omega);
-        c.roll_deg.push_back(p.result.steady.amplitude * 180 / M_PI);
+        c.roll_deg.push_back(p.result.steady_state.amplitude * 180 / M_PI);  // sweep.csv's roll_amplitude_deg
         c.periodic.push_back(p.result.steady.periodic ? 1 : 0);
         c.peak_deg = std::max(c.peak_deg, c.roll_deg.back());
         if (!p.result.run.failure.empty() && !c.failed) {
@@ -127,8 +127,8 @@ struct Study {
           c.failure = "omega " + num(p.result.omega) + ": " + p.result.run.failure;
         }
       }
-      const WaveRunResult r = run_wave(sc, wn);
-      c.natural_deg = r.steady.amplitude * 180 / M_PI;
+      const WaveRunResult r = run_wave(sc, wn, {}, WaveRunExtent::SteadyOnly);
+      c.natural_deg = r.steady_state.amplitude * 180 / M_PI;
       if (!r.run.failure.empty() && !c.failed) {
         c.failed = true;
         c.failure = "omega_n: " + r.run.failure;

@@ -3,6 +3,8 @@
 #include "apps/ResultFiles.hpp"
 #include "apps/Signals.hpp"
 #include "apps/ResultTables.hpp"
+#include "apps/Shard.hpp"
+#include "shipdynamics/SweepRecord.hpp"
 
 #include <chrono>
 #include <algorithm>
@@ -10,17 +12,22 @@
 #include <cmath>
 #include <cstdio>
 #include <mutex>
+#include <optional>
 #include <signal.h>
 
 namespace slosh::app {
 
 namespace {
 const char* kHelp =
-    "usage: slosh forced SCENE [--omega W1,W2,...] [--amplitude-deg A] [--periods N] [--out DIR]\n"
+    "usage: slosh forced SCENE [--omega W1,W2,...] [--amplitude-deg A] [--periods N] [--shard K/N] [--out DIR]\n"
     "Rolls the scene's tank alone, theta = A sin(w t) (with the forced.ramp_periods\n"
     "sin^2 ramp), about its roll axis (G for a ship scene; the ship's hydrodynamic\n"
     "table plays no part), and reports the first harmonic of the liquid moment\n"
-    "over the last forced.analysis_periods periods, M1 = M_a sin(w t - eps).\n"
+    "M1 = M_a sin(w t - eps), of the steady state (forced.protocol: steady, the\n"
+    "default): for an ODE tank (multimodal) the tank's periodic orbit by shooting,\n"
+    "for a sub-stepped tank (SPH, shallow water) extrapolated from the per-period\n"
+    "harmonics after the ramp; with forced.protocol: study, and in the\n"
+    "last_periods_* columns, over the last forced.analysis_periods periods.\n"
     "Writes DIR/forced.csv (omega, moment_amplitude [N m], phase_lag_deg in\n"
     "(-180, 180], moment_in_phase = M_a cos eps, moment_quadrature = M_a sin eps\n"
     "(> 0: the liquid damps the motion), periodic, ...) and DIR/forced.h5.\n"
@@ -30,7 +37,10 @@ const char* kHelp =
     "(default: the first after the ramp): columns <ch>_cycles, <ch>_mean and\n"
     "<ch>_std (sample std, n - 1) dimensionless (peak / P0, impulse / (P0 T),\n"
     "P0 = rho g d), <ch>_mean_<unit> dimensional, and for an impulse\n"
-    "<ch>_wet_cycles (cycles in which the sensor was wetted).\n";
+    "<ch>_wet_cycles (cycles in which the sensor was wetted).\n"
+    "--shard K/N runs only frequencies i with i mod N = K-1 and writes DIR/forced.shard\n"
+    "alone, for `slosh merge`; under mpirun or srun the frequencies run as an MPI\n"
+    "task farm and rank 0 writes the files.\n";
 
 // A unit as a column-name suffix: "Pa s" -> "Pa_s".
 std::string unit_suffix(const std::string& unit) {
@@ -107,6 +117,8 @@ void write_forced(const std::string& dir, const RollScene& sc, const ForcedRollS
         w.attribute(g, "omega", r.omega);
         w.attribute(g, "moment_amplitude", r.harmonic.amplitude);
         w.attribute(g, "phase_lag", r.harmonic.phase_lag);
+        w.attribute(g, "steady_method", std::string(steady_method_name(r.steady_method)));
+        w.attribute(g, "steady_note", r.steady_note);
         w.attribute(g, "periodic", static_cast<long>(r.periodic));
         std::string warn;
         for (const auto& s : r.warnings) warn += s + "\n";
@@ -149,7 +161,8 @@ void write_forced(const std::string& dir, const RollScene& sc, const ForcedRollS
 int cmd_forced(const Args& a) {
   if (a.help()) return std::fputs(kHelp, stdout), kOk;
   return guarded("forced", [&] {
-    a.allow({"omega", "amplitude-deg", "periods", "out"});
+    a.allow({"omega", "amplitude-deg", "periods", "out", "shard"});
+    if (const auto s = a.get("shard")) ShardSpec::parse(*s);  // a bad --shard is refused before anything is read
     check_output_path(a.out_dir());  // a bad --out is refused before anything is read or computed
     RollScene sc = load(a.scene());
     ForcedRollSettings fs = sc.forced.value_or(ForcedRollSettings{});
@@ -169,45 +182,84 @@ int cmd_forced(const Args& a) {
     if (omegas.empty()) throw UsageError("no frequencies: give --omega W1,... or forced.omega");
 
     const std::string dir = a.out_dir();
-    const OutputFolder folder(dir, "forced");  // checked, created and locked before computing
+    // Tasks: the frequencies, all here, a shard, the MPI farm or a merge (apps/Shard.hpp).
+    TaskSplit split(a, "forced", omegas.size(), {"omega", "amplitude-deg", "periods"});
+    const std::vector<std::string> texts = {scene_yaml(sc)};
+    split.check_scenes(texts);
+    const bool writes = split.writes_results();
+    std::optional<OutputFolder> folder;  // checked, created and locked before computing
+    if (writes || split.mode() == TaskSplit::Mode::Shard) folder.emplace(dir, "forced");
     InterruptGuard guard("forced");
-    ResultFolder snapshots(dir, "forced_snapshots");  // tank files (SPH snapshots): omega_NN/, published with the set
+    // Tank files (SPH snapshots): omega_NN/, published with the set (where this process writes the files).
+    std::optional<ResultFolder> snapshots;
+    if (writes) snapshots.emplace(dir, "forced_snapshots");
     std::vector<ForcedRollResult> results;
     std::vector<double> walls;
     std::mutex results_mutex;  // the signal handler reads the finished frequencies
-    guard.on_interrupt([&](int sig) -> std::string {
-      std::lock_guard<std::mutex> lock(results_mutex);
-      if (results.empty()) return "no frequency had finished";
-      const std::string why = std::string("interrupted by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM") + " after " +
-                              std::to_string(results.size()) + " of " + std::to_string(omegas.size()) + " frequencies";
-      write_forced(dir, sc, fs, results, walls, why);
-      return "the " + std::to_string(results.size()) + " finished frequencies are in " + dir +
-             "/forced.partial.csv and .h5 (marked partial)";
-    });
-    for (std::size_t i = 0; i < omegas.size(); ++i) {
-      fs.omega = omegas[i];
-      fs.progress = progress_printer("slosh forced " + std::to_string(i + 1) + "/" + std::to_string(omegas.size()));
-      auto tank = sc.tank.make();
-      char sub[32];
-      std::snprintf(sub, sizeof sub, "/omega_%02zu", i);
-      tank->set_output_folder(snapshots.temp() + sub);
-      const auto t0 = std::chrono::steady_clock::now();
-      ForcedRollResult one = run_forced_roll(*tank, fs);
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      {
+    if (split.mode() == TaskSplit::Mode::Here)
+      guard.on_interrupt([&](int sig) -> std::string {
         std::lock_guard<std::mutex> lock(results_mutex);
-        results.push_back(std::move(one));
-        walls.push_back(wall);
+        if (results.empty()) return "no frequency had finished";
+        const std::string why = std::string("interrupted by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM") + " after " +
+                                std::to_string(results.size()) + " of " + std::to_string(omegas.size()) + " frequencies";
+        write_forced(dir, sc, fs, results, walls, why);
+        return "the " + std::to_string(results.size()) + " finished frequencies are in " + dir +
+               "/forced.partial.csv and .h5 (marked partial)";
+      });
+    // One frequency, with its tank in a fresh state.
+    auto run_one = [&](std::size_t i) {
+      ForcedRollSettings one = fs;
+      one.omega = omegas[i];
+      one.progress = progress_printer("slosh forced " + std::to_string(i + 1) + "/" + std::to_string(omegas.size()));
+      auto tank = sc.tank.make();
+      if (snapshots) {
+        char sub[32];
+        std::snprintf(sub, sizeof sub, "/omega_%02zu", i);
+        tank->set_output_folder(snapshots->temp() + sub);
       }
-      const ForcedRollResult& r = results.back();
+      ForcedRun r;
+      const auto t0 = std::chrono::steady_clock::now();
+      r.result = run_forced_roll(*tank, one);
+      r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return r;
+    };
+    auto report = [&](std::size_t i, const ForcedRollResult& r, double wall) {
       for (const auto& s : r.warnings) std::fprintf(stderr, "slosh forced: warning: omega %.4g rad/s: %s\n", r.omega, s.c_str());
-      std::fprintf(stderr, "forced %zu/%zu: omega %.4g rad/s, M_a %.5g N m, eps %.4g deg, periodic %d (%.2f s)\n",
+      std::fprintf(stderr, "forced %zu/%zu: omega %.4g rad/s, M_a %.5g N m, eps %.4g deg (%s), periodic %d (%.2f s)\n",
                    i + 1, omegas.size(), r.omega, r.harmonic.amplitude, r.harmonic.phase_lag * 180 / M_PI,
-                   r.periodic ? 1 : 0, walls.back());
+                   steady_method_name(r.steady_method), r.periodic ? 1 : 0, wall);
+    };
+    if (split.mode() == TaskSplit::Mode::Here) {
+      for (std::size_t i = 0; i < omegas.size(); ++i) {
+        ForcedRun one = run_one(i);
+        {
+          std::lock_guard<std::mutex> lock(results_mutex);
+          results.push_back(std::move(one.result));
+          walls.push_back(one.wall_s);
+        }
+        report(i, results.back(), walls.back());
+      }
+    } else {
+      results.resize(omegas.size());
+      walls.resize(omegas.size());
+      const std::vector<std::string> bytes = split.run(
+          [&](std::size_t i) { return forced_bytes(run_one(i)); },
+          [&](std::size_t i, const std::string& b) {
+            ForcedRun one = forced_from_bytes(b, "forced task");
+            results[i] = std::move(one.result);
+            walls[i] = one.wall_s;
+            report(i, results[i], walls[i]);
+          },
+          [&](std::size_t i) { return "omega " + num(omegas[i]) + " rad/s"; });
+      if (split.mode() == TaskSplit::Mode::Shard) {
+        split.write_record(dir, texts, bytes);
+        return kOk;
+      }
+      if (!writes) return kOk;  // an MPI worker: rank 0 writes the files
     }
     guard.on_interrupt({});  // from here on a signal removes what is being written
     write_forced(dir, sc, fs, results, walls, "");
-    snapshots.publish();
+    if (snapshots) snapshots->publish();
     std::printf("wrote %s/forced.csv and %s/forced.h5\n", dir.c_str(), dir.c_str());
     int failed = 0;
     for (const auto& r : results)

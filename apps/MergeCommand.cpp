@@ -21,7 +21,8 @@ const char* kHelp =
     "usage: slosh merge DIR1 DIR2 [...] [--out DIR]\n"
     "Joins the output folders of `slosh sweep SCENE --shard K/N` (every K from\n"
     "1 to N, each once) into DIR/sweep.csv and DIR/sweep.h5, the files one\n"
-    "`slosh sweep SCENE` writes. Refuses (exit 3, nothing written) shards of\n"
+    "`slosh sweep SCENE` writes; likewise the shards of `slosh compare` and\n"
+    "`slosh forced` (DIR/compare.shard, DIR/forced.shard) into their files. Refuses (exit 3, nothing written) shards of\n"
     "different scenes, frequencies, options or slosh versions, a shard given\n"
     "twice and missing shards (named with their frequencies). The scene file\n"
     "must still resolve to the text the shards ran. DIR defaults to ./out.\n";
@@ -48,6 +49,33 @@ class ReplaySource : public SweepSource {
   std::vector<SweepPoint> points_;
 };
 
+/// compare and forced shards: the command itself writes the files, from the shards' results.
+int merge_tasks(const std::vector<TaskShardRecord>& shards, const std::string& out_dir) {
+  std::vector<std::string> results = join_task_shards(shards);
+  const TaskShardRecord& first = shards.front();
+  std::fprintf(stderr, "slosh merge: %zu shards of slosh %s, %zu tasks, slosh %s\n", shards.size(),
+               first.command.c_str(), results.size(), first.version.c_str());
+  if (first.version != slosh_version())
+    std::fprintf(stderr, "slosh merge: note: the shards ran slosh %s, this is %s (the results are theirs)\n",
+                 first.version.c_str(), slosh_version().c_str());
+  std::vector<std::string> words = {first.command};
+  words.insert(words.end(), first.words.begin(), first.words.end());
+  words.insert(words.end(), {"--out", out_dir});
+  for (std::size_t i = 1; i <= first.scene_texts.size() && i < words.size(); ++i) {  // the scene files come first
+    struct stat st {};
+    if (stat(words[i].c_str(), &st) != 0)
+      throw SceneError(words[i] + ": the shards' scene file is not here (the shards ran in " + first.cwd +
+                       "; run slosh merge from there)");
+  }
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  const Args args(static_cast<int>(argv.size()) - 1, argv.data() + 1);
+  set_task_replay(std::make_shared<const TaskShardRecord>(first), std::move(results));
+  const int rc = first.command == "compare" ? cmd_compare(args) : cmd_forced(args);
+  set_task_replay(nullptr, {});
+  return rc;
+}
+
 std::string real_path(const std::string& p) {
   char b[PATH_MAX];
   return realpath(p.c_str(), b) ? std::string(b) : p;
@@ -59,11 +87,18 @@ int cmd_merge(const Args& a) {
   return guarded("merge", [&]() -> int {
     a.allow_many({"out"}, 1);
     std::vector<ShardRecord> shards;
+    std::vector<TaskShardRecord> task_shards;
     const std::string out = real_path(a.out_dir());
     for (const std::string& dir : a.positional()) {
       if (real_path(dir) == out) throw UsageError("--out " + a.out_dir() + " is one of the shards: choose another folder");
-      shards.push_back(read_shard_record(dir));
+      TaskShardRecord t;
+      if (read_task_shard_record(dir, t)) task_shards.push_back(std::move(t));
+      else shards.push_back(read_shard_record(dir));
     }
+    if (!task_shards.empty() && !shards.empty())
+      throw SceneError(task_shards.front().file + ": a " + task_shards.front().command + " shard among sweep shards (" +
+                       shards.front().file + ")");
+    if (!task_shards.empty()) return merge_tasks(task_shards, a.out_dir());
     std::vector<SweepPoint> points = join_shards(shards);
     const ShardRecord& first = shards.front();
     struct stat st {};

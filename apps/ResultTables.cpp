@@ -20,8 +20,10 @@ const Table<SweepPoint>& sweep_table() {
        "amplitude, or (`sweep.protocol: study`) `last_periods_amplitude_deg`",
        [](const P& p) { return p.result.steady_state.amplitude * kDeg; }},
       {"periodic", "0/1",
-       "1 when the per-period amplitudes of the last `sweep.analysis_periods` periods run agree within "
-       "`sweep.periodic_tolerance`",
+       "1 when the reported amplitude is of a periodic response: shooting, a converged orbit whose largest Floquet "
+       "multiplier is at most 0.99; extrapolated, a fit whose remaining change and uncertainty are within "
+       "`sweep.periodic_tolerance`; last periods, when the per-period amplitudes of the last "
+       "`sweep.analysis_periods` periods run agree within it",
        [](const P& p) { return flag(p.result.steady.periodic); }, true},
       {"steady_method", "code",
        "how `roll_amplitude_deg` was found: 1 shooting (periodic orbit, ODE tanks), 2 extrapolated from the "
@@ -36,7 +38,10 @@ const Table<SweepPoint>& sweep_table() {
        "unstable); NaN without shooting",
        [](const P& p) { return p.result.steady_state.floquet_max; }},
       {"last_periods_amplitude_deg", "deg",
-       "the study's protocol: max abs(phi) over the last `sweep.analysis_periods` periods run",
+       "the study's protocol applied to the periods run (`periods_run`): max abs(phi) over the last "
+       "`sweep.analysis_periods` of them; the study's 30-period figure where 30 periods were marched (`sweep.protocol: "
+       "study`, sub-stepped tanks), but with shooting only the ramp and warm-up before Newton's start, a measure of "
+       "the transient still left there",
        [](const P& p) { return p.result.steady.amplitude * kDeg; }},
       {"orbit_periods", "", "shooting: one-period integrations it took (warm-up and Jacobians included); 0 otherwise",
        [](const P& p) { return double(p.result.steady_state.orbit_periods); }, true},
@@ -44,7 +49,8 @@ const Table<SweepPoint>& sweep_table() {
        [](const P& p) { return p.result.steady_state.residual; }},
       {"period_spread", "", "relative spread (max - min) / max of those last per-period amplitudes",
        [](const P& p) { return p.result.steady.spread; }},
-      {"periods_run", "", "excitation periods simulated", [](const P& p) { return double(p.result.periods_run); }, true},
+      {"periods_run", "", "excitation periods marched (with shooting: the ramp and warm-up; `orbit_periods` come on top)",
+       [](const P& p) { return double(p.result.periods_run); }, true},
       {"stopped_early", "0/1", "1 when `sweep.early_stop` ended the run before `sweep.periods`",
        [](const P& p) { return flag(p.result.run.stopped_early); }, true},
       {"failed", "0/1", "1 when the run failed (the amplitude is then NaN; the reason is on stderr and in sweep.h5)",
@@ -70,7 +76,9 @@ const Table<ForcedRow>& forced_table() {
   using R = ForcedRow;
   static const Table<R> t = {
       {"omega", "rad/s", "roll frequency of the rig", [](const R& r) { return r.result->omega; }},
-      {"moment_amplitude", "N m", "M_a of the first harmonic M1 = M_a sin(w t - eps) of the liquid moment",
+      {"moment_amplitude", "N m",
+       "M_a of the first harmonic M1 = M_a sin(w t - eps) of the liquid moment, by `steady_method`: over the "
+       "tank's periodic orbit, extrapolated, or (`forced.protocol: study`) `last_periods_moment_amplitude`",
        [](const R& r) { return r.result->harmonic.amplitude; }},
       {"phase_lag_deg", "deg", "eps, in (-180, 180]", [](const R& r) { return r.result->harmonic.phase_lag * kDeg; }},
       {"moment_in_phase", "N m", "M_a cos eps", [](const R& r) { return r.result->harmonic.in_phase; }},
@@ -78,6 +86,24 @@ const Table<ForcedRow>& forced_table() {
        [](const R& r) { return r.result->harmonic.quadrature; }},
       {"periodic", "0/1", "1 when the per-period M_a of the analysed periods agree within `forced.periodic_tolerance`",
        [](const R& r) { return flag(r.result->periodic); }, true},
+      {"steady_method", "code",
+       "how the harmonic was found: 1 shooting (periodic orbit, ODE tanks), 2 extrapolated from the per-period "
+       "harmonics after the ramp (sub-stepped tanks), 0 last periods (the study's protocol, or no fit held)",
+       [](const R& r) { return double(static_cast<int>(r.result->steady_method)); }, true},
+      {"moment_amplitude_uncertainty", "N m",
+       "error estimate of `moment_amplitude`: shooting, what the period-map residual leaves; extrapolated, the fit's; "
+       "NaN for last periods",
+       [](const R& r) { return r.result->amplitude_uncertainty; }},
+      {"phase_lag_uncertainty_deg", "deg", "the same for `phase_lag_deg`",
+       [](const R& r) { return r.result->phase_uncertainty * kDeg; }},
+      {"floquet_max", "", "largest modulus of the orbit's Floquet multipliers (shooting); NaN otherwise",
+       [](const R& r) { return r.result->floquet_max; }},
+      {"last_periods_moment_amplitude", "N m", "M_a over the last `forced.analysis_periods` periods run (the study's protocol)",
+       [](const R& r) { return r.result->last_periods.amplitude; }},
+      {"last_periods_phase_lag_deg", "deg", "eps over those periods",
+       [](const R& r) { return r.result->last_periods.phase_lag * kDeg; }},
+      {"orbit_periods", "", "shooting: one-period integrations it took (warm-up and Jacobians included); 0 otherwise",
+       [](const R& r) { return double(r.result->orbit_periods); }, true},
       {"period_spread", "", "relative spread of those per-period M_a",
        [](const R& r) {
          const auto& v = r.result->per_period_amplitude;

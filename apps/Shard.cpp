@@ -21,6 +21,7 @@ namespace slosh::app {
 
 namespace {
 const char kMagic[] = "slosh sweep shard\n";
+const char kTaskMagic[] = "slosh task shard\n";
 constexpr std::uint64_t kFormat = 1;
 constexpr std::uint64_t kByteOrder = 0x0102030405060708ull;
 
@@ -128,6 +129,214 @@ void SweepSplit::write_record(const std::string& dir, const RollScene& sc,
   }
   f.commit();
   std::printf("wrote %s (shard %d/%d)\n", path.c_str(), shard_->k, shard_->n);
+}
+
+namespace {
+struct Replay {
+  std::shared_ptr<const TaskShardRecord> first;
+  std::vector<std::string> results;
+};
+std::optional<Replay>& installed_replay() {
+  static std::optional<Replay> r;
+  return r;
+}
+}  // namespace
+
+void set_task_replay(std::shared_ptr<const TaskShardRecord> first, std::vector<std::string> results) {
+  if (first) installed_replay() = Replay{std::move(first), std::move(results)};
+  else installed_replay().reset();
+}
+
+TaskSplit::TaskSplit(const Args& a, const std::string& command, std::size_t tasks,
+                     const std::vector<std::string>& options)
+    : command_(command), tasks_(tasks), words_(a.positional()) {
+  for (const std::string& o : options)
+    if (const auto v = a.get(o)) words_.insert(words_.end(), {"--" + o, *v});
+  if (const auto s = a.get("shard")) shard_ = ShardSpec::parse(*s);
+  if (installed_replay()) {
+    if (installed_replay()->first->command != command_ || installed_replay()->results.size() != tasks_)
+      throw std::logic_error("merge replay: another command or task count");
+    mode_ = Mode::Replay;
+    return;
+  }
+#ifdef SLOSH_HAVE_MPI
+  if (mpi_launched()) {
+    if (shard_) throw UsageError("--shard and an MPI launch (mpirun, srun) do not go together: use one");
+    mode_ = Mode::Farm;
+    return;
+  }
+#endif
+  if (shard_) {
+    mode_ = Mode::Shard;
+    std::fprintf(stderr, "slosh %s: shard %d/%d: %zu of %zu tasks\n", command_.c_str(), shard_->k, shard_->n,
+                 shard_indices(*shard_, tasks_).size(), tasks_);
+  }
+}
+
+bool TaskSplit::writes_results() const {
+  switch (mode_) {
+    case Mode::Shard: return false;
+#ifdef SLOSH_HAVE_MPI
+    case Mode::Farm: return mpi_rank0();
+#endif
+    default: return true;
+  }
+}
+
+std::vector<std::string> TaskSplit::run(const std::function<std::string(std::size_t)>& task,
+                                        const std::function<void(std::size_t, const std::string&)>& progress,
+                                        const std::function<std::string(std::size_t)>& describe) {
+  std::vector<std::string> out(tasks_);
+  switch (mode_) {
+    case Mode::Replay:
+      out = installed_replay()->results;
+      for (std::size_t i = 0; i < out.size(); ++i)
+        if (progress) progress(i, out[i]);
+      return out;
+    case Mode::Shard:
+      for (std::size_t i : shard_indices(*shard_, tasks_)) {
+        out[i] = task(i);
+        if (progress) progress(i, out[i]);
+      }
+      return out;
+    case Mode::Farm:
+#ifdef SLOSH_HAVE_MPI
+      return farm_tasks(tasks_, task, progress, describe);
+#endif
+    case Mode::Here: break;
+  }
+  (void)describe;
+  throw std::logic_error("TaskSplit::run: the command runs its tasks itself here");
+}
+
+void TaskSplit::check_scenes(const std::vector<std::string>& scene_texts) const {
+  if (mode_ != Mode::Replay) return;
+  const TaskShardRecord& f = *installed_replay()->first;
+  if (scene_texts != f.scene_texts)
+    throw SceneError((f.words.empty() ? f.file : f.words.front()) + ": the scenes have changed since the shards ran (" +
+                     f.file + "): their resolved text differs");
+}
+
+void TaskSplit::write_record(const std::string& dir, const std::vector<std::string>& scene_texts,
+                             const std::vector<std::string>& results) const {
+  if (mode_ != Mode::Shard) return;
+  const std::vector<std::size_t> idx = shard_indices(*shard_, tasks_);
+  ByteWriter w;
+  w.u64(kFormat);
+  w.u64(kByteOrder);
+  w.text(command_);
+  w.text(slosh_version());
+  w.text(current_dir());
+  w.u64(words_.size());
+  for (const std::string& x : words_) w.text(x);
+  w.u64(scene_texts.size());
+  for (const std::string& x : scene_texts) w.text(x);
+  w.u64(static_cast<std::uint64_t>(shard_->k));
+  w.u64(static_cast<std::uint64_t>(shard_->n));
+  w.u64(tasks_);
+  w.u64(idx.size());
+  for (std::size_t i : idx) {
+    w.u64(i);
+    w.text(results.at(i));
+  }
+  const std::string path = dir + "/" + command_ + ".shard";
+  AtomicFile f(path);
+  {
+    std::ofstream out(f.temp_path(), std::ios::binary);
+    out.write(kTaskMagic, sizeof kTaskMagic - 1);
+    out.write(w.bytes().data(), static_cast<std::streamsize>(w.bytes().size()));
+    if (!out) throw std::runtime_error(path + ": write failed");
+  }
+  f.commit();
+  std::printf("wrote %s (shard %d/%d, %zu of %zu tasks)\n", path.c_str(), shard_->k, shard_->n, idx.size(), tasks_);
+}
+
+bool read_task_shard_record(const std::string& dir, TaskShardRecord& rec) {
+  std::string all;
+  for (const char* c : {"compare", "forced"}) {
+    std::ifstream in(dir + "/" + c + ".shard", std::ios::binary);
+    if (!in) continue;
+    if (!rec.file.empty()) throw SceneError(dir + ": holds both compare.shard and forced.shard");
+    rec.file = dir + "/" + c + ".shard";
+    std::stringstream ss;
+    ss << in.rdbuf();
+    all = ss.str();
+  }
+  if (rec.file.empty()) return false;  // a sweep's shard, or none (read_shard_record says so)
+  if (all.compare(0, sizeof kTaskMagic - 1, kTaskMagic) != 0) throw SceneError(rec.file + ": not a slosh shard");
+  const std::string body = all.substr(sizeof kTaskMagic - 1);
+  try {
+    ByteReader r(body, rec.file);
+    if (r.u64() != kFormat) r.fail("written by another shard format");
+    if (r.u64() != kByteOrder) r.fail("written on a machine of another byte order");
+    rec.command = r.text();
+    rec.version = r.text();
+    rec.cwd = r.text();
+    const std::uint64_t nw = r.u64();
+    if (nw > 1u << 16) r.fail("impossible word count");
+    for (std::uint64_t i = 0; i < nw; ++i) rec.words.push_back(r.text());
+    const std::uint64_t ns = r.u64();
+    if (ns > 1u << 16) r.fail("impossible scene count");
+    for (std::uint64_t i = 0; i < ns; ++i) rec.scene_texts.push_back(r.text());
+    rec.spec.k = static_cast<int>(r.u64());
+    rec.spec.n = static_cast<int>(r.u64());
+    rec.tasks = r.u64();
+    const std::uint64_t n = r.u64();
+    if (rec.spec.n < 1 || rec.spec.k < 1 || rec.spec.k > rec.spec.n || n > rec.tasks) r.fail("impossible shard numbers");
+    for (std::uint64_t j = 0; j < n; ++j) {
+      rec.indices.push_back(r.u64());
+      rec.results.push_back(r.text());
+    }
+    if (!r.done()) r.fail("trailing bytes");
+  } catch (const SceneError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw SceneError(e.what());
+  }
+  if (rec.indices != shard_indices(rec.spec, rec.tasks))
+    throw SceneError(rec.file + ": its tasks are not those of shard " + std::to_string(rec.spec.k) + "/" +
+                     std::to_string(rec.spec.n));
+  return true;
+}
+
+std::vector<std::string> join_task_shards(const std::vector<TaskShardRecord>& shards) {
+  if (shards.empty()) throw UsageError("no shards given");
+  const TaskShardRecord& a = shards.front();
+  auto join = [](const std::vector<std::string>& v) {
+    std::string s;
+    for (const std::string& x : v) s += (s.empty() ? "" : " ") + x;
+    return s;
+  };
+  auto differ = [&](const TaskShardRecord& b, const std::string& what, const std::string& x, const std::string& y) {
+    throw SceneError(b.file + ": not a shard of the same " + a.command + " as " + a.file + ": " + what + " differs ('" +
+                     x + "' against '" + y + "')");
+  };
+  std::map<int, const TaskShardRecord*> by_k;
+  for (const TaskShardRecord& b : shards) {
+    if (b.command != a.command) differ(b, "the command", b.command, a.command);
+    if (b.version != a.version) differ(b, "the slosh version", b.version, a.version);
+    if (b.words != a.words) differ(b, "the command line", join(b.words), join(a.words));
+    if (b.scene_texts != a.scene_texts) differ(b, "the scenes' resolved text", join(b.words), join(a.words));
+    if (b.spec.n != a.spec.n) differ(b, "the number of shards", std::to_string(b.spec.n), std::to_string(a.spec.n));
+    if (b.tasks != a.tasks) differ(b, "the number of tasks", std::to_string(b.tasks), std::to_string(a.tasks));
+    const auto [it, fresh] = by_k.emplace(b.spec.k, &b);
+    if (!fresh)
+      throw SceneError("shard " + std::to_string(b.spec.k) + "/" + std::to_string(b.spec.n) + " given twice: " +
+                       it->second->file + " and " + b.file);
+  }
+  std::string missing;
+  for (int k = 1; k <= a.spec.n; ++k)
+    if (!by_k.count(k)) {
+      std::string idx;
+      for (std::size_t i : shard_indices(ShardSpec{k, a.spec.n}, a.tasks)) idx += (idx.empty() ? "" : ", ") + std::to_string(i);
+      missing += "\n  shard " + std::to_string(k) + "/" + std::to_string(a.spec.n) + ": tasks " +
+                 (idx.empty() ? "none" : idx);
+    }
+  if (!missing.empty()) throw SceneError("missing shards, nothing written:" + missing);
+  std::vector<std::string> out(a.tasks);
+  for (const TaskShardRecord& b : shards)
+    for (std::size_t j = 0; j < b.indices.size(); ++j) out[b.indices[j]] = b.results[j];
+  return out;
 }
 
 ShardRecord read_shard_record(const std::string& dir) {

@@ -9,6 +9,7 @@
 #include "apps/Commands.hpp"
 #include "shipdynamics/Sweep.hpp"
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -52,6 +53,65 @@ class SweepSplit {
   std::optional<std::string> omega_text_, periods_text_;
   bool farm_ = false;
 };
+
+/// How `slosh compare` and `slosh forced` spread their independent tasks
+/// (compare: scene x frequency, task s * frequencies + i; forced: the
+/// frequencies): all here (the default: the command runs them its own way),
+/// one shard (--shard K/N: tasks i with i % N == K - 1; the shard writes
+/// only DIR/COMMAND.shard, its tasks' exact results, for `slosh merge`), the
+/// MPI task farm (under mpirun or srun; rank 0 writes the files), or the
+/// replay of `slosh merge` (every task's result from the shards' records).
+/// Every task's result travels as exact bytes (SweepRecord.hpp), so the
+/// files written from them are those of a serial run.
+class TaskSplit {
+ public:
+  enum class Mode { Here, Shard, Farm, Replay };
+  /// a: the command line; command: "compare" or "forced"; tasks: how many;
+  /// options: the command's options that change its results (recorded and checked by merge).
+  TaskSplit(const Args& a, const std::string& command, std::size_t tasks, const std::vector<std::string>& options);
+  Mode mode() const { return mode_; }
+  /// False for a shard (it writes its record only) and on an MPI worker.
+  bool writes_results() const;
+  /// Tasks' results (not for Mode::Here): a shard's own (the others empty),
+  /// every task's on MPI rank 0 (empty on a worker) or from a merge.
+  std::vector<std::string> run(const std::function<std::string(std::size_t)>& task,
+                               const std::function<void(std::size_t, const std::string&)>& progress,
+                               const std::function<std::string(std::size_t)>& describe);
+  /// Replay: throws SceneError where the scenes (scene_yaml) are not those the shards ran.
+  void check_scenes(const std::vector<std::string>& scene_texts) const;
+  /// A shard's DIR/COMMAND.shard; scene_texts: the resolved scenes (scene_yaml).
+  void write_record(const std::string& dir, const std::vector<std::string>& scene_texts,
+                    const std::vector<std::string>& results) const;
+
+ private:
+  Mode mode_ = Mode::Here;
+  std::string command_;
+  std::size_t tasks_ = 0;
+  std::optional<ShardSpec> shard_;
+  std::vector<std::string> words_;  ///< positional arguments and result-changing options, as given
+};
+
+/// A compare or forced shard's record (DIR/COMMAND.shard), as read back.
+struct TaskShardRecord {
+  std::string file, command, version, cwd;
+  std::vector<std::string> words, scene_texts;
+  ShardSpec spec;
+  std::size_t tasks = 0;
+  std::vector<std::size_t> indices;
+  std::vector<std::string> results;  ///< of indices, in that order
+};
+
+/// Reads DIR/compare.shard or DIR/forced.shard, whichever is there (throws
+/// SceneError for a bad one); false when DIR holds neither (a sweep's shard, or no shard).
+bool read_task_shard_record(const std::string& dir, TaskShardRecord& out);
+
+/// Every task's result, in order, from a complete set of shards of one run;
+/// throws SceneError naming what differs, the shards given twice and missing.
+std::vector<std::string> join_task_shards(const std::vector<TaskShardRecord>& shards);
+
+/// Installed by `slosh merge` for the command it replays: TaskSplit then
+/// hands out these results (Mode::Replay) and checks the scenes against them.
+void set_task_replay(std::shared_ptr<const TaskShardRecord> first, std::vector<std::string> results);
 
 /// One shard's record (DIR/sweep.shard), as read back.
 struct ShardRecord {

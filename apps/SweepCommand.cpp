@@ -20,13 +20,17 @@ namespace slosh::app {
 namespace {
 const char* kHelp =
     "usage: slosh sweep SCENE [--omega W1,W2,...] [--periods N] [--jobs J] [--out DIR]\n"
-    "For each wave frequency (--omega, else sweep.omega) runs N excitation\n"
-    "periods (--periods, else sweep.periods, default 30) and reports the steady\n"
-    "roll amplitude: max |phi| over the last sweep.analysis_periods (3) periods,\n"
-    "from the extrema located on the integrator's dense output. `periodic` is 1\n"
-    "when the per-period amplitudes of those periods agree within\n"
-    "sweep.periodic_tolerance (0.5 %). With sweep.early_stop a frequency stops\n"
-    "once that holds (never before sweep.min_periods). Frequencies run on J\n"
+    "For each wave frequency (--omega, else sweep.omega) reports the steady roll\n"
+    "amplitude (sweep.protocol: steady, the default): for an ODE tank (ballast,\n"
+    "multimodal) the periodic orbit by shooting, started after the ramp and 4\n"
+    "periods (only those are marched; the full N periods only where Newton does\n"
+    "not converge); for a sub-stepped tank (SPH, shallow water) N periods\n"
+    "(--periods, else sweep.periods, default 30) and the amplitude extrapolated\n"
+    "from the per-period amplitudes. sweep.protocol: study reports max |phi| over\n"
+    "the last sweep.analysis_periods (3) of N periods instead. `periodic` is 1\n"
+    "when the per-period amplitudes of the last 3 periods run agree within\n"
+    "sweep.periodic_tolerance (0.5 %). With sweep.early_stop a march stops once\n"
+    "its amplitude is known (never before sweep.min_periods). Frequencies run on J\n"
     "threads (--jobs, else sweep.jobs, 0 = one per core); results do not depend on J.\n"
     "Writes DIR/sweep.csv (omega [rad/s], roll_amplitude_deg, periodic, ...; the\n"
     "columns: slosh columns sweep.csv) and DIR/sweep.h5 (every time series, and\n"
@@ -62,12 +66,14 @@ void write_sweep(const std::string& dir, const RollScene& sc, const std::vector<
     for (std::size_t i = 0; i < points.size(); ++i) {
       const WaveRunResult& r = points[i].result;
       om.push_back(r.omega);
-      amp.push_back(r.steady.amplitude);
+      amp.push_back(r.steady_state.amplitude);  // sweep.csv's roll_amplitude_deg, in rad
       char name[32];
       std::snprintf(name, sizeof name, "omega_%02zu", i);
       const hid_t g = w.group(w.root(), name);
       w.attribute(g, "omega", r.omega);
-      w.attribute(g, "roll_amplitude", r.steady.amplitude);
+      w.attribute(g, "roll_amplitude", r.steady_state.amplitude);
+      w.attribute(g, "steady_method", std::string(steady_method_name(r.steady_state.method)));
+      w.attribute(g, "last_periods_amplitude", r.steady.amplitude);
       w.attribute(g, "periodic", static_cast<long>(r.steady.periodic));
       w.attribute(g, "period_spread", r.steady.spread);
       w.attribute(g, "periods_run", static_cast<long>(r.periods_run));
@@ -152,19 +158,19 @@ int cmd_sweep(const Args& a) {
       }
       const WaveRunResult& r = p.result;
       for (const auto& s : r.run.warnings) std::fprintf(stderr, "slosh sweep: warning: omega %.4g rad/s: %s\n", r.omega, s.c_str());
-      std::fprintf(stderr, "sweep %zu/%zu: omega %.4g rad/s, roll %.5g deg, periodic %d, %d periods (%.2f s)\n",
-                   ++done, omegas.size(), r.omega, r.steady.amplitude * 180 / M_PI, r.steady.periodic ? 1 : 0,
-                   r.periods_run, p.wall_s);
+      std::fprintf(stderr, "sweep %zu/%zu: omega %.4g rad/s, roll %.5g deg (%s), periodic %d, %d periods (%.2f s)\n",
+                   ++done, omegas.size(), r.omega, r.steady_state.amplitude * 180 / M_PI,
+                   steady_method_name(r.steady_state.method), r.steady.periodic ? 1 : 0, r.periods_run, p.wall_s);
     });
     if (!sweep_writes_results()) return kOk;  // an MPI worker: rank 0 writes the files
     guard.on_interrupt({});  // from here on a signal removes what is being written
     write_sweep(dir, sc, points, "");
     if (snapshots) snapshots->publish();
     split.write_record(dir, sc, points);  // a shard's sweep.shard, for slosh merge
-    std::printf("omega[rad/s]  roll_amplitude[deg]  periodic\n");
+    std::printf("omega[rad/s]  roll_amplitude[deg]  steady_method\n");
     for (const SweepPoint& p : points)
-      std::printf("%8.4f      %12.6f        %d\n", p.result.omega, p.result.steady.amplitude * 180 / M_PI,
-                  p.result.steady.periodic ? 1 : 0);
+      std::printf("%8.4f      %12.6f        %s\n", p.result.omega, p.result.steady_state.amplitude * 180 / M_PI,
+                  steady_method_name(p.result.steady_state.method));
     std::printf("wrote %s/sweep.csv and %s/sweep.h5\n", dir.c_str(), dir.c_str());
     int failed = 0;
     for (const SweepPoint& p : points)

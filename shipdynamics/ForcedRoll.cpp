@@ -1,5 +1,7 @@
 #include "shipdynamics/ForcedRoll.hpp"
 
+#include "shipdynamics/Errors.hpp"
+#include "shipdynamics/PeriodicOrbit.hpp"
 #include "shipdynamics/TankCoupling.hpp"
 
 #include <algorithm>
@@ -88,6 +90,77 @@ class RigDriver final : public MotionDriver {
   Eigen::VectorXd b_, x_;
 };
 
+FirstHarmonic harmonic_of(double amplitude, double phase_lag) {
+  FirstHarmonic h;
+  h.amplitude = amplitude;
+  h.phase_lag = std::remainder(phase_lag, 2.0 * M_PI);
+  if (h.phase_lag <= -M_PI) h.phase_lag += 2.0 * M_PI;
+  h.in_phase = amplitude * std::cos(h.phase_lag);
+  h.quadrature = amplitude * std::sin(h.phase_lag) + 0.0;
+  return h;
+}
+
+/// The steady harmonic (issue 14) into r: shooting for an ODE tank, else the
+/// per-period harmonics after the ramp extrapolated; r keeps the last
+/// periods' where neither holds.
+void steady_harmonic(ForcedRollResult& r, TankModel& tank, const ForcedRollSettings& s, double T) {
+  const auto& t = r.history.column("t");
+  const auto& M = r.history.column("moment");
+  std::string why;
+  if (tank.dof() > 0 && tank.coupling_interval() <= 0.0) {
+    RigDriver rig(s, tank);
+    std::vector<double> ts, ms, qdd(tank.dof());
+    PeriodicOrbit o;
+    try {
+      o = find_periodic_orbit(rig, tank, s.solver, T, s.ramp_periods, PeriodicOrbitSettings{},
+                              [&](double tk, const double* y) {
+                                const RollMotion m = rig.motion(tk, y, qdd.data());
+                                ts.push_back(tk);
+                                ms.push_back(liquid_moment(rig.load(), m.phi_ddot, qdd.data()));
+                              },
+                              s.samples_per_period);
+      if (!o.converged) why = o.message;
+    } catch (const SimulationError& e) {
+      why = std::string("shooting failed: ") + e.what();
+    }
+    r.orbit_periods = o.periods_integrated;
+    if (why.empty()) {
+      r.harmonic = first_harmonic(ts, ms, s.omega, o.t0, o.t0 + T);
+      r.steady_method = SteadyMethod::Shooting;
+      r.floquet_max = o.floquet_max;
+      // The residual left, carried to the orbit (1 / (1 - |mu|max)), relative to the moment.
+      const double rel = o.residual * s.solver.rtol / std::max(1e-3, 1.0 - std::min(o.floquet_max, 1.0));
+      r.amplitude_uncertainty = rel * r.harmonic.amplitude;
+      r.phase_uncertainty = rel;
+      r.steady_note = "shooting";
+      for (const std::string& w : o.warnings) r.warnings.push_back(w);
+      return;
+    }
+    r.floquet_max = o.floquet.empty() ? std::nan("") : o.floquet_max;
+    why = "shooting did not converge (" + why + "): ";
+  }
+  // The per-period first harmonics after the ramp: amplitude and (unwrapped) phase lag extrapolated.
+  std::vector<double> amp, lag;
+  for (int j = s.ramp_periods; j < s.periods; ++j) {
+    const FirstHarmonic h = first_harmonic(t, M, s.omega, j * T, (j + 1) * T);
+    double e = h.phase_lag;
+    if (!lag.empty()) e = lag.back() + std::remainder(e - lag.back(), 2.0 * M_PI);
+    amp.push_back(h.amplitude);
+    lag.push_back(e);
+  }
+  const AmplitudeExtrapolation xa = extrapolate_amplitude(amp), xe = extrapolate_amplitude(lag);
+  if (xa.good && xe.good) {
+    r.harmonic = harmonic_of(xa.amplitude, xe.amplitude);
+    r.steady_method = SteadyMethod::Extrapolated;
+    r.amplitude_uncertainty = xa.uncertainty;
+    r.phase_uncertainty = xe.uncertainty;
+    r.steady_note = why + "extrapolated from the per-period harmonics";
+  } else {
+    r.steady_note = why + "last periods (no extrapolation: " + (xa.good ? xe.note + " (phase)" : xa.note) + ")";
+  }
+  if (!why.empty()) r.warnings.push_back("steady harmonic: " + r.steady_note);  // as a sweep: a failed shooting is said
+}
+
 }  // namespace
 
 ForcedRollResult run_forced_roll(TankModel& tank, const ForcedRollSettings& s) {
@@ -118,16 +191,23 @@ ForcedRollResult run_forced_roll(TankModel& tank, const ForcedRollSettings& s) {
     // is kept up to there and says why; no harmonic is computed.
     r.failure = run.failure;
     r.harmonic.amplitude = r.harmonic.phase_lag = r.harmonic.in_phase = r.harmonic.quadrature = std::nan("");
+    r.last_periods = r.harmonic;
+    r.amplitude_uncertainty = r.phase_uncertainty = r.floquet_max = std::nan("");
+    r.steady_note = "failed";
     return r;
   }
   const auto& t = r.history.column("t");
   const auto& M = r.history.column("moment");
   const double t_end = samples * dt;
-  r.harmonic = first_harmonic(t, M, s.omega, t_end - s.analysis_periods * T, t_end);
+  r.harmonic = r.last_periods = first_harmonic(t, M, s.omega, t_end - s.analysis_periods * T, t_end);
   for (int j = s.analysis_periods; j >= 1; --j)
     r.per_period_amplitude.push_back(first_harmonic(t, M, s.omega, t_end - j * T, t_end - (j - 1) * T).amplitude);
   const auto [lo, hi] = std::minmax_element(r.per_period_amplitude.begin(), r.per_period_amplitude.end());
   r.periodic = *hi > 0 ? (*hi - *lo) / *hi <= s.periodic_tolerance : true;
+  r.steady_method = SteadyMethod::LastPeriods;
+  r.amplitude_uncertainty = r.phase_uncertainty = r.floquet_max = std::nan("");
+  r.steady_note = "last periods";
+  if (s.steady) steady_harmonic(r, tank, s, T);
   // Per-cycle peaks and integrals of the aggregated channels.
   r.first_statistics_period = s.statistics_from_period >= 0 ? s.statistics_from_period : std::min(s.ramp_periods, s.periods - 1);
   for (std::size_t c = 0; c < r.history.channels.size(); ++c) {

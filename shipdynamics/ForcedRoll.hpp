@@ -17,6 +17,7 @@
 #include "shipdynamics/CycleStatistics.hpp"
 #include "shipdynamics/OdeSolver.hpp"
 #include "shipdynamics/Ramp.hpp"
+#include "shipdynamics/SteadyState.hpp"
 #include "shipdynamics/TankModel.hpp"
 
 #include <functional>
@@ -36,6 +37,10 @@ struct ForcedRollSettings {
   int statistics_from_period = -1;
   int samples_per_period = 128;
   double periodic_tolerance = 0.005;  ///< relative, per-period first-harmonic amplitudes
+  /// true (forced.protocol: steady): the reported harmonic is the steady
+  /// state's (shooting for an ODE tank, extrapolated for a sub-stepped one);
+  /// false (study): the last analysis_periods'.
+  bool steady = true;
   SolverSettings solver;
   std::function<void(double, double)> progress;  ///< (t, t_end) at every sample, if set
 };
@@ -54,7 +59,17 @@ FirstHarmonic first_harmonic(const std::vector<double>& t, const std::vector<dou
 
 struct ForcedRollResult {
   double omega = 0.0;
+  /// The reported first harmonic, by steady_method: of the tank's periodic
+  /// orbit (shooting), extrapolated from the per-period harmonics, or the last
+  /// analysis periods' (= last_periods).
   FirstHarmonic harmonic;
+  FirstHarmonic last_periods;  ///< over the last analysis_periods of the march (the study's protocol)
+  SteadyMethod steady_method = SteadyMethod::LastPeriods;
+  double amplitude_uncertainty = 0.0;  ///< N m, error estimate of harmonic.amplitude; NaN for last periods
+  double phase_uncertainty = 0.0;      ///< rad, of harmonic.phase_lag; NaN for last periods
+  double floquet_max = 0.0;            ///< shooting: largest Floquet multiplier modulus; NaN otherwise
+  long orbit_periods = 0;              ///< shooting: one-period integrations it took
+  std::string steady_note;             ///< the method, and a fall-back's reason
   std::vector<double> per_period_amplitude;  ///< N m, M_a of each analysed period
   bool periodic = false;
   History history;  ///< t, theta, theta_dot, theta_ddot, moment, tank channels
@@ -71,6 +86,13 @@ struct ForcedRollResult {
 /// The prescribed motion at t.
 RollMotion forced_motion(const ForcedRollSettings& s, double t);
 
+/// The march of s.periods periods (history, per-cycle statistics, the last
+/// periods' harmonic) and, with s.steady, the steady harmonic: an ODE tank's
+/// periodic orbit by shooting (PeriodicOrbit.hpp, started after the ramp and
+/// 4 periods; the moment sampled over the orbit), a sub-stepped tank's
+/// per-period amplitudes and phase lags after the ramp extrapolated
+/// (extrapolate_amplitude); the last periods where neither holds (said in
+/// steady_note; a shooting that did not converge also in warnings).
 ForcedRollResult run_forced_roll(TankModel& tank, const ForcedRollSettings& s);
 
 }  // namespace slosh

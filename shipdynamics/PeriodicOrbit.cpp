@@ -7,19 +7,21 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 
 namespace slosh {
 
 namespace {
 
-/// The ShipDriver's equations integrated over whole excitation periods.
+/// A driver's equations (the ship's, or the rig's) integrated over whole excitation periods.
 class PeriodMap {
  public:
-  PeriodMap(const RollEquation& eq, TankModel& tank, const SolverSettings& s, double phi0, double phi_dot0)
-      : driver_(eq, tank, phi0, phi_dot0), tank_(tank), n_(driver_.state_size()),
+  PeriodMap(MotionDriver& driver, TankModel& tank, const SolverSettings& s)
+      : driver_(driver), tank_(tank), n_(driver_.state_size()),
         solver_(n_, s, [this](double t, const double* y, double* yd) { driver_.rhs(t, y, yd); }),
         qdd_(std::max(tank.dof(), 0) + 1) {
-    solver_.set_roots(1, [](double, const double* y, double* g) { g[0] = y[1]; });  // roll extrema
+    if (driver_.feedback())
+      solver_.set_roots(1, [](double, const double* y, double* g) { g[0] = y[1]; });  // roll extrema
   }
 
   int size() const { return n_; }
@@ -56,8 +58,22 @@ class PeriodMap {
   }
   long periods() const { return periods_; }
 
+  /// Integrates y from t0 over one period T, calling at(t, y) at t0 + k T / samples, k = 0 .. samples - 1.
+  void sample(double t0, double T, std::vector<double> y, int samples,
+              const std::function<void(double, const double*)>& at) {
+    double t = t0;
+    solver_.reset(t0, y.data());
+    at(t0, y.data());
+    for (int k = 1; k < samples; ++k) {
+      const double target = t0 + k * T / samples;
+      while (solver_.advance(target, t, y.data()) == OdeSolver::Event::Root)
+        if (std::abs(t - target) <= 1e-12 * std::max(1.0, target)) break;
+      at(target, y.data());
+    }
+  }
+
  private:
-  ShipDriver driver_;
+  MotionDriver& driver_;
   TankModel& tank_;
   int n_;
   OdeSolver solver_;
@@ -67,13 +83,10 @@ class PeriodMap {
 
 }  // namespace
 
-PeriodicOrbit find_periodic_orbit(const RollEquation& eq, TankModel& tank, const SolverSettings& solver,
-                                  double phi0, double phi_dot0, const PeriodicOrbitSettings& s) {
-  if (tank.coupling_interval() > 0.0)
-    throw std::invalid_argument("find_periodic_orbit: the " + tank.kind() + " tank is sub-stepped (no ODE state)");
-  const double T = eq.wave().period();
-  const long ramp_periods = std::lround(std::ceil(eq.wave().ramp.duration / T - 1e-9));
-  PeriodMap map(eq, tank, solver, phi0, phi_dot0);
+namespace {
+
+PeriodicOrbit shoot(PeriodMap& map, const SolverSettings& solver, double T, long ramp_periods,
+                    const PeriodicOrbitSettings& s) {
   const int n = map.size();
   PeriodicOrbit o;
 
@@ -195,6 +208,29 @@ PeriodicOrbit find_periodic_orbit(const RollEquation& eq, TankModel& tank, const
   }
   o.periods_integrated = map.periods();
   o.stats = map.stats();
+  return o;
+}
+
+}  // namespace
+
+PeriodicOrbit find_periodic_orbit(const RollEquation& eq, TankModel& tank, const SolverSettings& solver,
+                                  double phi0, double phi_dot0, const PeriodicOrbitSettings& s) {
+  if (tank.coupling_interval() > 0.0)
+    throw std::invalid_argument("find_periodic_orbit: the " + tank.kind() + " tank is sub-stepped (no ODE state)");
+  const double T = eq.wave().period();
+  ShipDriver driver(eq, tank, phi0, phi_dot0);
+  PeriodMap map(driver, tank, solver);
+  return shoot(map, solver, T, std::lround(std::ceil(eq.wave().ramp.duration / T - 1e-9)), s);
+}
+
+PeriodicOrbit find_periodic_orbit(MotionDriver& driver, TankModel& tank, const SolverSettings& solver, double T,
+                                  long ramp_periods, const PeriodicOrbitSettings& s,
+                                  const std::function<void(double, const double*)>& sample_orbit, int samples) {
+  if (tank.coupling_interval() > 0.0 || driver.state_size() == 0)
+    throw std::invalid_argument("find_periodic_orbit: the " + tank.kind() + " tank has no ODE state");
+  PeriodMap map(driver, tank, solver);
+  PeriodicOrbit o = shoot(map, solver, T, ramp_periods, s);
+  if (sample_orbit && samples > 0) map.sample(o.t0, T, o.y0, samples, sample_orbit);
   return o;
 }
 

@@ -24,16 +24,18 @@
 
 #include "shipdynamics/OdeSolver.hpp"
 #include "shipdynamics/RollEquation.hpp"
+#include "shipdynamics/TankCoupling.hpp"
 #include "shipdynamics/TankModel.hpp"
 
 #include <complex>
+#include <functional>
 #include <string>
 #include <vector>
 
 namespace slosh {
 
 struct PeriodicOrbitSettings {
-  int warmup_periods = 3;      ///< marched after the ramp before the first Newton step
+  int warmup_periods = 4;      ///< marched after the ramp before the first Newton step (benchmarks/results/steady_state_warmup.txt)
   int max_iterations = 10;     ///< Newton iterations
   /// Converged when max_j |P_j(y) - y_j| / s_j is below this (s_j: the
   /// component's largest magnitude over the last warm-up period) in units of
@@ -68,5 +70,16 @@ struct PeriodicOrbit {
 /// a TankModelError (the model's range left) propagates.
 PeriodicOrbit find_periodic_orbit(const RollEquation& eq, TankModel& tank, const SolverSettings& solver,
                                   double phi0, double phi_dot0, const PeriodicOrbitSettings& s = {});
+
+/// The same for any driver of the glue (TankCoupling.hpp) whose forcing has
+/// period T from ramp_periods T on, e.g. the sloshing rig (ForcedRoll.hpp):
+/// its state from driver.initial_state() at t = 0; `amplitude` is then max
+/// |y_0| at the period's ends and (a ship: feedback()) its roll extrema.
+/// With sample_orbit, it is called at the orbit's t0 + k T / samples, k = 0
+/// .. samples - 1, with the state there (e.g. for the rig's moment).
+PeriodicOrbit find_periodic_orbit(MotionDriver& driver, TankModel& tank, const SolverSettings& solver, double T,
+                                  long ramp_periods, const PeriodicOrbitSettings& s,
+                                  const std::function<void(double, const double*)>& sample_orbit = {},
+                                  int samples = 0);
 
 }  // namespace slosh

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 namespace slosh {
 
@@ -144,6 +145,7 @@ RollScene parse(SceneSection& root, const TankRegistry& tanks) {
       f.fail("samples_per_period", "at most " + std::to_string(static_cast<long>(kMaxHistoryRows)) +
                                        " history rows per run (samples_per_period x periods)");
     fs.periodic_tolerance = f.number("periodic_tolerance", 0.005, Range{0.0, 1.0, true, false}, "relative");
+    fs.steady = f.choice("protocol", {"steady", "study"}, "steady") == "steady";
     fs.solver = sc.solver;
     if (f.has("omega") && f.has("period_ratios")) f.fail("period_ratios", "give either omega or period_ratios, not both");
     if (f.has("period_ratios")) {
@@ -207,12 +209,15 @@ std::vector<double> periods_after_ramp(const RollRunResult& run, double T, int r
   return steady_amplitude(run, T, n, 1.0).per_period;
 }
 
-/// The steady state from the marching run alone (extrapolated where the fit holds).
-SteadyEstimate from_marching(const WaveRunResult& r, double T, int ramp_periods, const std::string& why) {
+/// The steady state from the marching run alone (extrapolated where the fit
+/// holds; then r.steady.periodic says whether the predicted remaining change
+/// and the uncertainty are within the tolerance).
+SteadyEstimate from_marching(WaveRunResult& r, double T, int ramp_periods, double tolerance, const std::string& why) {
   SteadyEstimate e;
   e.floquet_max = std::nan("");
   e.residual = std::nan("");
   const AmplitudeExtrapolation x = extrapolate_amplitude(periods_after_ramp(r.run, T, ramp_periods));
+  if (x.good) r.steady.periodic = std::abs(x.remaining) + x.uncertainty <= tolerance * std::abs(x.amplitude);
   if (x.good) {
     e.method = SteadyMethod::Extrapolated;
     e.amplitude = x.amplitude;
@@ -229,7 +234,88 @@ SteadyEstimate from_marching(const WaveRunResult& r, double T, int ramp_periods,
 
 }  // namespace
 
-WaveRunResult run_wave(const RollScene& sc, double omega, const std::function<void(double, double)>& progress) {
+namespace {
+
+/// The study's protocol over a run's last periods, and why the run ended.
+void analyse_march(WaveRunResult& r, const SteadyStateSettings& st, double T) {
+  r.periods_run = static_cast<int>(std::floor(r.run.t_end / T + 1e-9));
+  r.steady = steady_amplitude(r.run, T, std::min(st.analysis_periods, r.periods_run), st.periodic_tolerance);
+  char why[300];
+  if (r.run.stopped_early && st.protocol == SteadyProtocol::Study)
+    std::snprintf(why, sizeof why, "periodic after %d periods: last %d per-period amplitudes within %g", r.periods_run,
+                  st.analysis_periods, st.periodic_tolerance);
+  else if (r.run.stopped_early)
+    std::snprintf(why, sizeof why, "stopped after %d periods: the fitted transient leaves less than %g to come",
+                  r.periods_run, st.periodic_tolerance);
+  else
+    std::snprintf(why, sizeof why, "ran the full %d periods; %s", r.periods_run,
+                  r.steady.periodic ? "periodic" : "not periodic within the tolerance");
+  r.stop_reason = why;
+}
+
+void mark_failed(WaveRunResult& r, double T) {
+  r.periods_run = static_cast<int>(std::floor(r.run.t_end / T + 1e-9));
+  r.steady.amplitude = std::nan("");
+  r.steady.spread = std::nan("");
+  r.steady.periodic = false;
+  r.steady_state.amplitude = r.steady_state.uncertainty = r.steady_state.floquet_max = r.steady_state.residual =
+      std::nan("");
+  r.steady_state.note = "failed";
+  r.stop_reason = "failed at t = " + std::to_string(r.run.t_end) + " s: " + r.run.failure;
+}
+
+}  // namespace
+
+namespace {
+
+/// The periodic orbit by shooting (started after the ramp and ps.warmup_periods)
+/// as the run's steady state; false, with why, where Newton does not converge.
+bool shoot(WaveRunResult& r, const RollScene& sc, const RollEquation& eq, const PeriodicOrbitSettings& ps,
+           PeriodicOrbit& o, std::string& failed) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::unique_ptr<TankModel> tank = sc.tank.make();
+  try {
+    o = find_periodic_orbit(eq, *tank, sc.solver, sc.phi0, sc.phi_dot0, ps);
+    if (!o.converged) failed = o.message;
+  } catch (const SimulationError& e) {
+    failed = std::string("shooting failed: ") + e.what();
+  }
+  r.steady_state.orbit_periods = o.periods_integrated;
+  r.steady_state.orbit_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!failed.empty()) return false;
+  SteadyEstimate& e = r.steady_state;
+  e.method = SteadyMethod::Shooting;
+  e.amplitude = o.amplitude;
+  // What the residual left leaves on the amplitude: the distance to the
+  // orbit, residual / (1 - |mu|max), in integrator tolerances of phi.
+  e.uncertainty = o.residual * (sc.solver.rtol * o.amplitude + sc.solver.atol) /
+                  std::max(1e-3, 1.0 - std::min(o.floquet_max, 1.0));
+  e.floquet_max = o.floquet_max;
+  e.residual = o.residual;
+  e.newton_iterations = o.iterations;
+  e.note = "shooting";
+  // The reported state is a periodic orbit that a march settles on: stable, not barely (floquet_warning).
+  r.steady.periodic = o.floquet_max <= ps.floquet_warning;
+  for (const std::string& w : o.warnings) r.run.warnings.push_back(w);
+  return true;
+}
+
+/// The marching run's steady state where shooting did not converge.
+void fall_back(WaveRunResult& r, const PeriodicOrbit& o, const std::string& failed, double T, int ramp_periods,
+               double tolerance) {
+  const long orbit_periods = r.steady_state.orbit_periods;
+  const double orbit_wall = r.steady_state.orbit_wall_s;
+  r.steady_state = from_marching(r, T, ramp_periods, tolerance, "shooting did not converge (" + failed + "): ");
+  r.steady_state.floquet_max = o.floquet.empty() ? std::nan("") : o.floquet_max;
+  r.steady_state.orbit_periods = orbit_periods;
+  r.steady_state.orbit_wall_s = orbit_wall;
+  r.run.warnings.push_back("omega " + std::to_string(r.omega) + " rad/s: " + r.steady_state.note);
+}
+
+}  // namespace
+
+WaveRunResult run_wave(const RollScene& sc, double omega, const std::function<void(double, double)>& progress,
+                       WaveRunExtent extent) {
   require_ship(sc);
   WaveRunResult r;
   r.omega = omega;
@@ -252,72 +338,58 @@ WaveRunResult run_wave(const RollScene& sc, double omega, const std::function<vo
       return x.good && std::abs(x.remaining) + x.uncertainty <= st.periodic_tolerance * std::abs(x.amplitude);
     };
   }
-  r.run = integrate(sc, eq, st.periods * T, T / sc.samples_per_period, cs);
-  r.periods_run = static_cast<int>(std::floor(r.run.t_end / T + 1e-9));
-  if (!r.run.failure.empty()) {
-    r.steady.amplitude = std::nan("");
-    r.steady.spread = std::nan("");
-    r.steady.periodic = false;
-    r.steady_state.amplitude = r.steady_state.uncertainty = r.steady_state.floquet_max = r.steady_state.residual =
-        std::nan("");
-    r.steady_state.note = "failed";
-    r.stop_reason = "failed at t = " + std::to_string(r.run.t_end) + " s: " + r.run.failure;
-    return r;
-  }
-  r.steady = steady_amplitude(r.run, T, st.analysis_periods, st.periodic_tolerance);
-  char why[300];
-  if (r.run.stopped_early && study)
-    std::snprintf(why, sizeof why, "periodic after %d periods: last %d per-period amplitudes within %g", r.periods_run,
-                  st.analysis_periods, st.periodic_tolerance);
-  else if (r.run.stopped_early)
-    std::snprintf(why, sizeof why, "stopped after %d periods: the fitted transient leaves less than %g to come",
-                  r.periods_run, st.periodic_tolerance);
-  else
-    std::snprintf(why, sizeof why, "ran the full %d periods; %s", r.periods_run,
-                  r.steady.periodic ? "periodic" : "not periodic within the tolerance");
-  r.stop_reason = why;
+  const bool shooting = !study && st.shooting && sc.tank.make()->coupling_interval() <= 0.0;
+  PeriodicOrbitSettings ps;
+  ps.warmup_periods = std::max(st.warmup_periods, st.analysis_periods - sc.ramp_periods);
+  PeriodicOrbit o;
+  std::string failed;
 
-  // The steady state the run reports.
-  if (study) {
-    r.steady_state.method = SteadyMethod::LastPeriods;
-    r.steady_state.amplitude = r.steady.amplitude;
-    r.steady_state.uncertainty = r.steady_state.floquet_max = r.steady_state.residual = std::nan("");
-    r.steady_state.note = "last periods (sweep.protocol: study)";
+  if (shooting && extent == WaveRunExtent::SteadyOnly) {
+    // An ODE tank in a sweep (issue 14): march only the ramp and the warm-up
+    // (the history, and the study's protocol over those periods), then shoot
+    // from the state there; the full march is made only where Newton fails.
+    const int marched = sc.ramp_periods + ps.warmup_periods;
+    CoupledSettings short_march = cs;
+    short_march.check_every = 0;
+    short_march.stop = {};
+    r.run = integrate(sc, eq, marched * T, T / sc.samples_per_period, short_march);
+    if (!r.run.failure.empty()) {
+      mark_failed(r, T);
+      return r;
+    }
+    analyse_march(r, st, T);
+    char why[200];
+    std::snprintf(why, sizeof why, "marched the ramp and %d warm-up periods (%d in all), the shooting's start",
+                  ps.warmup_periods, marched);
+    r.stop_reason = why;
+    if (!shoot(r, sc, eq, ps, o, failed)) {
+      // Fall back to time marching: the full sweep.periods (early_stop as set).
+      const SteadyEstimate orbit = r.steady_state;
+      r.run = integrate(sc, eq, st.periods * T, T / sc.samples_per_period, cs);
+      if (!r.run.failure.empty()) {
+        mark_failed(r, T);
+        return r;
+      }
+      analyse_march(r, st, T);
+      r.steady_state = orbit;
+      fall_back(r, o, failed, T, sc.ramp_periods, st.periodic_tolerance);
+    }
   } else {
-    std::unique_ptr<TankModel> tank = sc.tank.make();
-    if (tank->coupling_interval() > 0.0) {
-      r.steady_state = from_marching(r, T, sc.ramp_periods, "");
-    } else {
-      const auto t0 = std::chrono::steady_clock::now();
-      std::string failed;
-      PeriodicOrbit o;
-      try {
-        o = find_periodic_orbit(eq, *tank, sc.solver, sc.phi0, sc.phi_dot0);
-        if (!o.converged) failed = o.message;
-      } catch (const SimulationError& e) {
-        failed = std::string("shooting failed: ") + e.what();
-      }
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (failed.empty()) {
-        SteadyEstimate& e = r.steady_state;
-        e.method = SteadyMethod::Shooting;
-        e.amplitude = o.amplitude;
-        // What the residual left leaves on the amplitude: the distance to the
-        // orbit, residual / (1 - |mu|max), in integrator tolerances of phi.
-        e.uncertainty = o.residual * (sc.solver.rtol * o.amplitude + sc.solver.atol) /
-                        std::max(1e-3, 1.0 - std::min(o.floquet_max, 1.0));
-        e.floquet_max = o.floquet_max;
-        e.residual = o.residual;
-        e.newton_iterations = o.iterations;
-        e.note = "shooting";
-        for (const std::string& w : o.warnings) r.run.warnings.push_back(w);
-      } else {
-        r.steady_state = from_marching(r, T, sc.ramp_periods, "shooting did not converge (" + failed + "): ");
-        r.steady_state.floquet_max = o.floquet.empty() ? std::nan("") : o.floquet_max;
-        r.run.warnings.push_back("omega " + std::to_string(omega) + " rad/s: " + r.steady_state.note);
-      }
-      r.steady_state.orbit_periods = o.periods_integrated;
-      r.steady_state.orbit_wall_s = wall;
+    r.run = integrate(sc, eq, st.periods * T, T / sc.samples_per_period, cs);
+    if (!r.run.failure.empty()) {
+      mark_failed(r, T);
+      return r;
+    }
+    analyse_march(r, st, T);
+    if (study) {
+      r.steady_state.method = SteadyMethod::LastPeriods;
+      r.steady_state.amplitude = r.steady.amplitude;
+      r.steady_state.uncertainty = r.steady_state.floquet_max = r.steady_state.residual = std::nan("");
+      r.steady_state.note = "last periods (sweep.protocol: study)";
+    } else if (!shooting) {
+      r.steady_state = from_marching(r, T, sc.ramp_periods, st.periodic_tolerance, "");
+    } else if (!shoot(r, sc, eq, ps, o, failed)) {
+      fall_back(r, o, failed, T, sc.ramp_periods, st.periodic_tolerance);
     }
   }
   r.stop_reason += "; steady state: " + r.steady_state.note;

@@ -50,6 +50,13 @@ struct SteadyStateSettings {
   int min_periods = 10;           ///< never stop before this many periods
   int analysis_periods = 3;       ///< last periods for the amplitude and the periodic test
   double periodic_tolerance = 0.005;
+  /// Protocol steady, ODE tanks: find the periodic orbit by shooting (false:
+  /// march and extrapolate, as for a sub-stepped tank; benchmarks and tests).
+  bool shooting = true;
+  /// Periods marched after the ramp before the first Newton step (at least
+  /// analysis_periods in all): the fewest that start Newton well on the
+  /// ballast and case-1 barges (benchmarks/results/steady_state_warmup.txt).
+  int warmup_periods = 4;
 };
 
 struct RollScene {
@@ -97,15 +104,26 @@ struct WaveRunResult {
   std::string stop_reason;    ///< why the run ended where it did
 };
 
-/// One wave run at w over scene.steady.periods periods (with the tank the scene names),
-/// and its steady state: with protocol steady, an ODE tank's periodic orbit
-/// by shooting (PeriodicOrbit.hpp; time marching's extrapolation where Newton
-/// does not converge), a sub-stepped tank's extrapolated amplitude
-/// (extrapolate_amplitude), the last periods where neither holds; with
-/// protocol study, the last periods. progress(t, t_end), if given, is called
-/// at every history sample of the marching run.
+/// How much of a wave run to make.
+enum class WaveRunExtent {
+  Full,        ///< the march of scene.steady.periods periods (`slosh run`), and the steady state besides
+  SteadyOnly,  ///< only what the steady state needs (sweeps: sweep, compare, design)
+};
+
+/// One wave run at w (with the tank the scene names) and its steady state.
+/// Protocol study: the march of scene.steady.periods periods (early_stop as
+/// set) and its last periods. Protocol steady, sub-stepped tank: that march
+/// and its extrapolated amplitude (extrapolate_amplitude; the last periods
+/// where the fit does not hold). Protocol steady, ODE tank: the periodic
+/// orbit by shooting (PeriodicOrbit.hpp), started after the ramp and
+/// warmup_periods; with extent Full beside the full march, with SteadyOnly
+/// after a march of the ramp and warm-up only (its history and `steady`,
+/// the study's protocol over those periods), the full march being made only
+/// where Newton does not converge (then its extrapolation). progress(t,
+/// t_end), if given, is called at every history sample of the marching run.
 WaveRunResult run_wave(const RollScene& scene, double omega,
-                       const std::function<void(double, double)>& progress = {});
+                       const std::function<void(double, double)>& progress = {},
+                       WaveRunExtent extent = WaveRunExtent::Full);
 
 /// One free-decay run (steepness 0) over scene.decay_duration.
 struct DecayRunResult {

@@ -21,6 +21,14 @@ void set_sweep_source(std::shared_ptr<SweepSource> source) { installed_source() 
 
 bool sweep_writes_results() { return !installed_source() || installed_source()->writes_results(); }
 
+SweepPoint sweep_point(const RollScene& scene, double omega) {
+  SweepPoint p;
+  const auto t0 = std::chrono::steady_clock::now();
+  p.result = run_wave(scene, omega, {}, WaveRunExtent::SteadyOnly);
+  p.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return p;
+}
+
 std::vector<SweepPoint> run_sweep(const RollScene& scene, const std::vector<double>& omegas, int jobs,
                                   const SweepProgress& progress) {
   if (const auto& s = installed_source()) return s->points(scene, omegas, jobs, progress);
@@ -72,17 +80,15 @@ std::vector<SweepPoint> run_sweep_here(const RollScene& given, const std::vector
   auto worker = [&] {
     for (std::size_t i = next++; i < omegas.size(); i = next++) {
       try {
-        const auto t0 = std::chrono::steady_clock::now();
         if (scene.tank_output.empty()) {
-          out[i].result = run_wave(scene, omegas[i]);
+          out[i] = sweep_point(scene, omegas[i]);
         } else {  // each frequency's tank files in a folder of its own
           RollScene own = scene;
           char sub[32];
           std::snprintf(sub, sizeof sub, "/omega_%02zu", i);
           own.tank_output += sub;
-          out[i].result = run_wave(own, omegas[i]);
+          out[i] = sweep_point(own, omegas[i]);
         }
-        out[i].wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::lock_guard<std::mutex> lock(report);
         if (progress) progress(i, out[i]);
       } catch (...) {

@@ -18,6 +18,10 @@ struct SweepPoint {
 
 using SweepProgress = std::function<void(std::size_t, const SweepPoint&)>;
 
+/// One frequency of a sweep: run_wave with only what the steady state needs
+/// (WaveRunExtent::SteadyOnly), and its wall time.
+SweepPoint sweep_point(const RollScene& scene, double omega);
+
 /// progress(i, point) is called (serialised) as each frequency finishes.
 /// With a SweepSource installed, the source supplies the points instead.
 std::vector<SweepPoint> run_sweep(const RollScene& scene, const std::vector<double>& omegas, int jobs,

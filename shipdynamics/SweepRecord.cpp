@@ -12,6 +12,9 @@ static_assert(sizeof(SweepPoint) == sizeof(WaveRunResult) + sizeof(double), "Swe
 static_assert(sizeof(HydroCoefficients) == 4 * sizeof(double), "HydroCoefficients: serialise the new field");
 static_assert(sizeof(SolverStats) == 5 * sizeof(long), "SolverStats: serialise the new field");
 static_assert(sizeof(RollExtremum) == 2 * sizeof(double), "RollExtremum: serialise the new field");
+static_assert(sizeof(FirstHarmonic) == 4 * sizeof(double), "FirstHarmonic: serialise the new field");
+static_assert(sizeof(MeanStd) == 2 * sizeof(double), "MeanStd: serialise the new field");
+static_assert(sizeof(ForcedRun) == sizeof(ForcedRollResult) + sizeof(double), "ForcedRun: serialise the new field");
 #if defined(__x86_64__) && defined(__GLIBCXX__) && !defined(_GLIBCXX_DEBUG)
 // The structs with strings and vectors, by their size on x86-64 with libstdc++.
 static_assert(sizeof(WaveRunResult) == 440, "WaveRunResult changed: serialise the new field");
@@ -20,6 +23,8 @@ static_assert(sizeof(SteadyAmplitude) == 48, "SteadyAmplitude changed: serialise
 static_assert(sizeof(SteadyEstimate) == 96, "SteadyEstimate changed: serialise the new field");
 static_assert(sizeof(Channel) == 88, "Channel changed: serialise the new field");
 static_assert(sizeof(History) == 48, "History changed: serialise the new field");
+static_assert(sizeof(ForcedRollResult) == 352, "ForcedRollResult changed: serialise the new field");
+static_assert(sizeof(CycleStatistics) == 176, "CycleStatistics changed: serialise the new field");
 #endif
 
 void ByteWriter::u64(std::uint64_t v) {
@@ -101,6 +106,62 @@ SolverStats read_stats(ByteReader& r) {
   s.nonlinear_failures = r.i64();
   return s;
 }
+void write_channel(ByteWriter& w, const Channel& ch) {
+  w.text(ch.name);
+  w.text(ch.unit);
+  w.u64(static_cast<std::uint64_t>(ch.kind));
+  w.f64(ch.reference);
+  w.f64(ch.threshold);
+}
+Channel read_channel(ByteReader& r) {
+  Channel ch;
+  ch.name = r.text();
+  ch.unit = r.text();
+  const std::uint64_t kind = r.u64();
+  if (kind > static_cast<std::uint64_t>(ChannelKind::IntegralSinceSample)) r.fail("unknown channel kind");
+  ch.kind = static_cast<ChannelKind>(kind);
+  ch.reference = r.f64();
+  ch.threshold = r.f64();
+  return ch;
+}
+void write_history(ByteWriter& w, const History& h) {
+  w.u64(h.channels.size());
+  for (std::size_t c = 0; c < h.channels.size(); ++c) {
+    write_channel(w, h.channels[c]);
+    w.doubles(h.columns[c]);
+  }
+}
+History read_history(ByteReader& r) {
+  History h;
+  const std::uint64_t nch = r.u64();
+  if (nch > 1u << 20) r.fail("impossible channel count");
+  for (std::uint64_t c = 0; c < nch; ++c) {
+    h.channels.push_back(read_channel(r));
+    h.columns.push_back(r.doubles());
+  }
+  return h;
+}
+void write_strings(ByteWriter& w, const std::vector<std::string>& v) {
+  w.u64(v.size());
+  for (const std::string& s : v) w.text(s);
+}
+std::vector<std::string> read_strings(ByteReader& r) {
+  const std::uint64_t n = r.u64();
+  if (n > 1u << 20) r.fail("impossible string count");
+  std::vector<std::string> v;
+  for (std::uint64_t i = 0; i < n; ++i) v.push_back(r.text());
+  return v;
+}
+void write_mean_std(ByteWriter& w, const MeanStd& m) {
+  w.f64(m.mean);
+  w.f64(m.std);
+}
+MeanStd read_mean_std(ByteReader& r) {
+  MeanStd m;
+  m.mean = r.f64();
+  m.std = r.f64();
+  return m;
+}
 }  // namespace
 
 void write_point(ByteWriter& w, const SweepPoint& p) {
@@ -113,16 +174,7 @@ void write_point(ByteWriter& w, const SweepPoint& p) {
   w.u64(x.coeff.extrapolated);
   // run
   const RollRunResult& run = x.run;
-  w.u64(run.history.channels.size());
-  for (std::size_t c = 0; c < run.history.channels.size(); ++c) {
-    const Channel& ch = run.history.channels[c];
-    w.text(ch.name);
-    w.text(ch.unit);
-    w.u64(static_cast<std::uint64_t>(ch.kind));
-    w.f64(ch.reference);
-    w.f64(ch.threshold);
-    w.doubles(run.history.columns[c]);
-  }
+  write_history(w, run.history);
   w.u64(run.extrema.size());
   for (const RollExtremum& e : run.extrema) {
     w.f64(e.t);
@@ -167,20 +219,7 @@ SweepPoint read_point(ByteReader& r) {
   x.coeff.alpha0 = r.f64();
   x.coeff.extrapolated = r.u64() != 0;
   RollRunResult& run = x.run;
-  const std::uint64_t nch = r.u64();
-  if (nch > 1u << 20) r.fail("impossible channel count");
-  for (std::uint64_t c = 0; c < nch; ++c) {
-    Channel ch;
-    ch.name = r.text();
-    ch.unit = r.text();
-    const std::uint64_t kind = r.u64();
-    if (kind > static_cast<std::uint64_t>(ChannelKind::IntegralSinceSample)) r.fail("unknown channel kind");
-    ch.kind = static_cast<ChannelKind>(kind);
-    ch.reference = r.f64();
-    ch.threshold = r.f64();
-    run.history.channels.push_back(ch);
-    run.history.columns.push_back(r.doubles());
-  }
+  run.history = read_history(r);
   const std::uint64_t nex = r.u64();
   if (nex > (1ull << 40)) r.fail("impossible extremum count");
   for (std::uint64_t i = 0; i < nex; ++i) {
@@ -219,6 +258,96 @@ SweepPoint read_point(ByteReader& r) {
   x.periods_run = static_cast<int>(r.i64());
   x.stop_reason = r.text();
   return p;
+}
+
+void write_forced(ByteWriter& w, const ForcedRun& f) {
+  const ForcedRollResult& x = f.result;
+  w.f64(f.wall_s);
+  w.f64(x.omega);
+  w.f64(x.harmonic.amplitude);
+  w.f64(x.harmonic.phase_lag);
+  w.f64(x.harmonic.in_phase);
+  w.f64(x.harmonic.quadrature);
+  for (double v : {x.last_periods.amplitude, x.last_periods.phase_lag, x.last_periods.in_phase, x.last_periods.quadrature})
+    w.f64(v);
+  w.u64(static_cast<std::uint64_t>(x.steady_method));
+  w.f64(x.amplitude_uncertainty);
+  w.f64(x.phase_uncertainty);
+  w.f64(x.floquet_max);
+  w.i64(x.orbit_periods);
+  w.text(x.steady_note);
+  w.doubles(x.per_period_amplitude);
+  w.u64(x.periodic);
+  write_history(w, x.history);
+  w.u64(x.cycle_stats.size());
+  for (const CycleStatistics& c : x.cycle_stats) {
+    write_channel(w, c.channel);
+    w.doubles(c.per_cycle);
+    w.doubles(c.dimensionless);
+    w.i64(c.wetted_cycles);
+    write_mean_std(w, c.dimensional_stats);
+    write_mean_std(w, c.dimensionless_stats);
+  }
+  w.i64(x.first_statistics_period);
+  write_stats(w, x.stats);
+  write_strings(w, x.warnings);
+  w.text(x.failure);
+}
+
+ForcedRun read_forced(ByteReader& r) {
+  ForcedRun f;
+  ForcedRollResult& x = f.result;
+  f.wall_s = r.f64();
+  x.omega = r.f64();
+  x.harmonic.amplitude = r.f64();
+  x.harmonic.phase_lag = r.f64();
+  x.harmonic.in_phase = r.f64();
+  x.harmonic.quadrature = r.f64();
+  x.last_periods.amplitude = r.f64();
+  x.last_periods.phase_lag = r.f64();
+  x.last_periods.in_phase = r.f64();
+  x.last_periods.quadrature = r.f64();
+  const std::uint64_t m = r.u64();
+  if (m > static_cast<std::uint64_t>(SteadyMethod::Extrapolated)) r.fail("unknown steady-state method");
+  x.steady_method = static_cast<SteadyMethod>(m);
+  x.amplitude_uncertainty = r.f64();
+  x.phase_uncertainty = r.f64();
+  x.floquet_max = r.f64();
+  x.orbit_periods = r.i64();
+  x.steady_note = r.text();
+  x.per_period_amplitude = r.doubles();
+  x.periodic = r.u64() != 0;
+  x.history = read_history(r);
+  const std::uint64_t n = r.u64();
+  if (n > 1u << 20) r.fail("impossible statistics count");
+  for (std::uint64_t i = 0; i < n; ++i) {
+    CycleStatistics c;
+    c.channel = read_channel(r);
+    c.per_cycle = r.doubles();
+    c.dimensionless = r.doubles();
+    c.wetted_cycles = static_cast<int>(r.i64());
+    c.dimensional_stats = read_mean_std(r);
+    c.dimensionless_stats = read_mean_std(r);
+    x.cycle_stats.push_back(std::move(c));
+  }
+  x.first_statistics_period = static_cast<int>(r.i64());
+  x.stats = read_stats(r);
+  x.warnings = read_strings(r);
+  x.failure = r.text();
+  return f;
+}
+
+std::string forced_bytes(const ForcedRun& f) {
+  ByteWriter w;
+  write_forced(w, f);
+  return w.bytes();
+}
+
+ForcedRun forced_from_bytes(const std::string& bytes, const std::string& what) {
+  ByteReader r(bytes, what);
+  ForcedRun f = read_forced(r);
+  if (!r.done()) r.fail("trailing bytes after the record");
+  return f;
 }
 
 std::string point_bytes(const SweepPoint& p) {

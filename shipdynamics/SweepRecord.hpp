@@ -5,6 +5,7 @@
 // so that the files written from the records are the files a serial run
 // writes (issue 15).
 
+#include "shipdynamics/ForcedRoll.hpp"
 #include "shipdynamics/Sweep.hpp"
 
 #include <cstdint>
@@ -53,5 +54,15 @@ SweepPoint read_point(ByteReader& r);
 /// The point as one byte string, and back (what the task farm sends).
 std::string point_bytes(const SweepPoint& p);
 SweepPoint point_from_bytes(const std::string& bytes, const std::string& what);
+
+/// One frequency of the forced rig (slosh forced) and its wall time.
+struct ForcedRun {
+  ForcedRollResult result;
+  double wall_s = 0.0;
+};
+void write_forced(ByteWriter& w, const ForcedRun& f);
+ForcedRun read_forced(ByteReader& r);
+std::string forced_bytes(const ForcedRun& f);
+ForcedRun forced_from_bytes(const std::string& bytes, const std::string& what);
 
 }  // namespace slosh

@@ -101,14 +101,6 @@ std::exception_ptr error_of(std::uint64_t kind, const std::string& text, int ran
   }
 }
 
-SweepPoint run_one(const RollScene& scene, double omega) {
-  SweepPoint p;
-  const auto t0 = std::chrono::steady_clock::now();
-  p.result = run_wave(scene, omega);
-  p.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return p;
-}
-
 // What rank 0 prints if it is told to stop (mpirun or srun ending the job
 // after a rank died) before every frequency came back: kept ready, as text,
 // for the signal handler, which may only write(2) it.
@@ -131,164 +123,107 @@ extern "C" void report_and_pass_on(int sig) {
   kill(getpid(), sig);
 }
 
-class TaskFarm : public SweepSource {
- public:
-  bool writes_results() const override { return g_rank == 0; }
-
-  std::vector<SweepPoint> points(const RollScene& scene, const std::vector<double>& omegas, int,
-                                 const SweepProgress& progress) override {
-    ++g_epoch;
-    if (g_rank != 0) return serve(scene, omegas);
+/// A worker: asks for a task, runs it, sends its bytes back, until told to stop.
+void serve(std::size_t n, const TaskRunner& run) {
+  send(0, tag(kAsk), index_bytes(n));
+  for (;;) {
+    MPI_Status st;
+    check(MPI_Probe(0, tag(kTask), MPI_COMM_WORLD, &st), "probe");
+    const std::string msg = receive(st);
+    ByteReader r(msg, "MPI task");
+    const std::uint64_t i = r.u64();
+    if (i == kStop) break;
+    if (i >= n) throw std::logic_error("MPI task farm: task index out of range");
     try {
-      return farm(scene, omegas, progress);
-    } catch (const std::exception& e) {
-      // Workers wait for tasks: end the job rather than leave them hanging.
-      std::fprintf(stderr, "slosh: MPI task farm: %s\n", e.what());
-      MPI_Abort(MPI_COMM_WORLD, 1);
-      throw;
+      ByteWriter w;
+      w.u64(i);
+      const std::string result = run(i);
+      send(0, tag(kResult), w.bytes() + result);
+    } catch (...) {
+      send(0, tag(kError), error_bytes(i, std::current_exception()));
     }
   }
+}
 
- private:
-  /// A worker: asks for a frequency, runs it, sends it back, until told to stop.
-  std::vector<SweepPoint> serve(const RollScene& scene, const std::vector<double>& omegas) {
-    send(0, tag(kAsk), index_bytes(omegas.size()));
-    for (;;) {
-      MPI_Status st;
-      check(MPI_Probe(0, tag(kTask), MPI_COMM_WORLD, &st), "probe");
-      const std::string msg = receive(st);
-      ByteReader r(msg, "MPI task");
-      const std::uint64_t i = r.u64();
-      if (i == kStop) break;
-      if (i >= omegas.size()) throw std::logic_error("MPI task farm: frequency index out of range");
-      try {
-        ByteWriter w;
-        w.u64(i);
-        write_point(w, run_one(scene, omegas[i]));
-        send(0, tag(kResult), w.bytes());
-      } catch (...) {
-        send(0, tag(kError), error_bytes(i, std::current_exception()));
+std::vector<std::string> farm(std::size_t n, const TaskRunner& run, const TaskProgress& progress,
+                              const TaskDescription& describe) {
+  std::vector<std::string> out(n);
+  std::vector<std::exception_ptr> errors(n);
+  std::vector<int> holder(n, -1);  // the rank running it; -1: not handed out; -2: received
+  std::atomic<std::size_t> next{0};
+  std::mutex m;  // holder (the local thread sets its own), local_done
+  std::deque<std::pair<std::size_t, std::exception_ptr>> local_done;
+  std::size_t received = 0;
+  int workers_left = g_size - 1;
+
+  auto update_report = [&] {  // under m
+    std::string s = "slosh: the MPI job was stopped before rank 0 received every task; missing:";
+    for (std::size_t i = 0; i < n; ++i)
+      if (holder[i] != -2) {
+        char b[64];
+        if (holder[i] >= 0)
+          std::snprintf(b, sizeof b, " (index %zu, on rank %d)", i, holder[i]);
+        else
+          std::snprintf(b, sizeof b, " (index %zu, not started)", i);
+        s += "\n  " + describe(i) + b;
       }
-    }
-    return std::vector<SweepPoint>(omegas.size());
+    s += "\n";
+    const int slot = g_report_cur.load() == 0 ? 1 : 0;
+    const std::size_t len = std::min(s.size(), sizeof g_report[slot]);
+    std::memcpy(g_report[slot], s.data(), len);
+    g_report_len[slot] = static_cast<int>(len);
+    g_report_cur = slot;
+  };
+  {
+    std::lock_guard<std::mutex> lock(m);
+    update_report();
   }
+  struct sigaction act {};
+  act.sa_handler = report_and_pass_on;
+  sigemptyset(&act.sa_mask);
+  sigaction(SIGTERM, &act, &g_old_term);
+  sigaction(SIGINT, &act, &g_old_int);
 
-  std::vector<SweepPoint> farm(const RollScene& scene, const std::vector<double>& omegas,
-                               const SweepProgress& progress) {
-    const std::size_t n = omegas.size();
-    std::vector<SweepPoint> out(n);
-    std::vector<std::exception_ptr> errors(n);
-    std::vector<int> holder(n, -1);  // the rank running it; -1: not handed out; -2: received
-    std::atomic<std::size_t> next{0};
-    std::mutex m;  // holder (the local thread sets its own), local_done
-    std::deque<std::pair<std::size_t, std::exception_ptr>> local_done;
-    std::size_t received = 0;
-    int workers_left = g_size - 1;
-
-    auto update_report = [&] {  // under m
-      std::string s = "slosh sweep: the MPI job was stopped before rank 0 received every frequency; missing:";
-      for (std::size_t i = 0; i < n; ++i)
-        if (holder[i] != -2) {
-          char b[96];
-          if (holder[i] >= 0)
-            std::snprintf(b, sizeof b, "\n  omega %.12g rad/s (index %zu, on rank %d)", omegas[i], i, holder[i]);
-          else
-            std::snprintf(b, sizeof b, "\n  omega %.12g rad/s (index %zu, not started)", omegas[i], i);
-          s += b;
-        }
-      s += "\n";
-      const int slot = g_report_cur.load() == 0 ? 1 : 0;
-      const std::size_t len = std::min(s.size(), sizeof g_report[slot]);
-      std::memcpy(g_report[slot], s.data(), len);
-      g_report_len[slot] = static_cast<int>(len);
-      g_report_cur = slot;
-    };
-    {
-      std::lock_guard<std::mutex> lock(m);
-      update_report();
-    }
-    struct sigaction act {};
-    act.sa_handler = report_and_pass_on;
-    sigemptyset(&act.sa_mask);
-    sigaction(SIGTERM, &act, &g_old_term);
-    sigaction(SIGINT, &act, &g_old_int);
-
-    std::fprintf(stderr, "slosh sweep: MPI task farm, %d ranks (rank 0 runs frequencies too), %zu frequencies\n",
-                 g_size, n);
-    // Rank 0 runs frequencies on a thread of its own while its main thread serves the others.
-    std::thread local([&] {
-      for (std::size_t i = next++; i < n; i = next++) {
-        {
-          std::lock_guard<std::mutex> lock(m);
-          holder[i] = 0;
-          update_report();
-        }
-        std::exception_ptr err;
-        try {
-          out[i] = run_one(scene, omegas[i]);
-        } catch (...) {
-          err = std::current_exception();
-        }
-        std::lock_guard<std::mutex> lock(m);
-        local_done.emplace_back(i, err);
-      }
-    });
-    auto finish = [&](std::size_t i) {  // under m
-      holder[i] = -2;
-      ++received;
-      update_report();
-      if (!errors[i] && progress) progress(i, out[i]);
-    };
-    auto hand_out = [&](int rank) {
-      const std::size_t i = next++;
-      if (i >= n) {
-        send(rank, tag(kTask), index_bytes(kStop));
-        --workers_left;
-        return;
-      }
+  std::fprintf(stderr, "slosh: MPI task farm, %d ranks (rank 0 runs tasks too), %zu tasks\n", g_size, n);
+  // Rank 0 runs tasks on a thread of its own while its main thread serves the others.
+  std::thread local([&] {
+    for (std::size_t i = next++; i < n; i = next++) {
       {
         std::lock_guard<std::mutex> lock(m);
-        holder[i] = rank;
+        holder[i] = 0;
         update_report();
       }
-      send(rank, tag(kTask), index_bytes(i));
-    };
-    while (received < n || workers_left > 0) {
-      {
-        std::lock_guard<std::mutex> lock(m);
-        for (; !local_done.empty(); local_done.pop_front()) {
-          errors[local_done.front().first] = local_done.front().second;
-          finish(local_done.front().first);
-        }
+      std::exception_ptr err;
+      try {
+        out[i] = run(i);
+      } catch (...) {
+        err = std::current_exception();
       }
-      int flag = 0;
-      MPI_Status st;
-      for (Tag t : {kResult, kError, kAsk})
-        if (!flag) check(MPI_Iprobe(MPI_ANY_SOURCE, tag(t), MPI_COMM_WORLD, &flag, &st), "probe");
-      if (!flag) {
-        std::this_thread::sleep_for(std::chrono::microseconds(500));
-        continue;
-      }
-      const std::string msg = receive(st);
-      ByteReader r(msg, "MPI message from rank " + std::to_string(st.MPI_SOURCE));
-      if (st.MPI_TAG == tag(kAsk)) {
-        if (r.u64() != n) throw std::runtime_error("rank " + std::to_string(st.MPI_SOURCE) + " has another frequency list");
-      } else {
-        const std::uint64_t i = r.u64();
-        if (i >= n || holder[i] != st.MPI_SOURCE)
-          throw std::runtime_error("rank " + std::to_string(st.MPI_SOURCE) + " sent a frequency it was not given");
-        if (st.MPI_TAG == tag(kResult)) {
-          out[i] = read_point(r);
-        } else {
-          const std::uint64_t kind = r.u64();
-          errors[i] = error_of(kind, r.text(), st.MPI_SOURCE);
-        }
-        std::lock_guard<std::mutex> lock(m);
-        finish(i);
-      }
-      hand_out(st.MPI_SOURCE);
+      std::lock_guard<std::mutex> lock(m);
+      local_done.emplace_back(i, err);
     }
-    local.join();
+  });
+  auto finish = [&](std::size_t i) {  // under m
+    holder[i] = -2;
+    ++received;
+    update_report();
+    if (!errors[i] && progress) progress(i, out[i]);
+  };
+  auto hand_out = [&](int rank) {
+    const std::size_t i = next++;
+    if (i >= n) {
+      send(rank, tag(kTask), index_bytes(kStop));
+      --workers_left;
+      return;
+    }
+    {
+      std::lock_guard<std::mutex> lock(m);
+      holder[i] = rank;
+      update_report();
+    }
+    send(rank, tag(kTask), index_bytes(i));
+  };
+  while (received < n || workers_left > 0) {
     {
       std::lock_guard<std::mutex> lock(m);
       for (; !local_done.empty(); local_done.pop_front()) {
@@ -296,11 +231,68 @@ class TaskFarm : public SweepSource {
         finish(local_done.front().first);
       }
     }
-    sigaction(SIGTERM, &g_old_term, nullptr);
-    sigaction(SIGINT, &g_old_int, nullptr);
-    g_report_cur = -1;
-    for (const auto& e : errors)
-      if (e) std::rethrow_exception(e);  // the first failing frequency, in frequency order (as run_sweep)
+    int flag = 0;
+    MPI_Status st;
+    for (Tag t : {kResult, kError, kAsk})
+      if (!flag) check(MPI_Iprobe(MPI_ANY_SOURCE, tag(t), MPI_COMM_WORLD, &flag, &st), "probe");
+    if (!flag) {
+      std::this_thread::sleep_for(std::chrono::microseconds(500));
+      continue;
+    }
+    const std::string msg = receive(st);
+    ByteReader r(msg, "MPI message from rank " + std::to_string(st.MPI_SOURCE));
+    if (st.MPI_TAG == tag(kAsk)) {
+      if (r.u64() != n) throw std::runtime_error("rank " + std::to_string(st.MPI_SOURCE) + " has another task list");
+    } else {
+      const std::uint64_t i = r.u64();
+      if (i >= n || holder[i] != st.MPI_SOURCE)
+        throw std::runtime_error("rank " + std::to_string(st.MPI_SOURCE) + " sent a task it was not given");
+      if (st.MPI_TAG == tag(kResult)) {
+        out[i] = msg.substr(8);
+      } else {
+        const std::uint64_t kind = r.u64();
+        errors[i] = error_of(kind, r.text(), st.MPI_SOURCE);
+      }
+      std::lock_guard<std::mutex> lock(m);
+      finish(i);
+    }
+    hand_out(st.MPI_SOURCE);
+  }
+  local.join();
+  {
+    std::lock_guard<std::mutex> lock(m);
+    for (; !local_done.empty(); local_done.pop_front()) {
+      errors[local_done.front().first] = local_done.front().second;
+      finish(local_done.front().first);
+    }
+  }
+  sigaction(SIGTERM, &g_old_term, nullptr);
+  sigaction(SIGINT, &g_old_int, nullptr);
+  g_report_cur = -1;
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);  // the first failing task, in task order (as run_sweep)
+  return out;
+}
+
+/// A sweep's frequencies as tasks: each point by its exact bytes (SweepRecord.hpp).
+class TaskFarm : public SweepSource {
+ public:
+  bool writes_results() const override { return g_rank == 0; }
+
+  std::vector<SweepPoint> points(const RollScene& scene, const std::vector<double>& omegas, int,
+                                 const SweepProgress& progress) override {
+    std::vector<SweepPoint> out(omegas.size());
+    const std::vector<std::string> bytes = farm_tasks(
+        omegas.size(), [&](std::size_t i) { return point_bytes(sweep_point(scene, omegas[i])); },
+        [&](std::size_t i, const std::string& b) {
+          out[i] = point_from_bytes(b, "MPI result");
+          if (progress) progress(i, out[i]);
+        },
+        [&](std::size_t i) {
+          char b[64];
+          std::snprintf(b, sizeof b, "omega %.12g rad/s", omegas[i]);
+          return std::string(b);
+        });
     return out;
   }
 };
@@ -322,5 +314,24 @@ bool mpi_launched() {
 }
 
 std::shared_ptr<SweepSource> make_task_farm() { return std::make_shared<TaskFarm>(); }
+
+bool mpi_rank0() { return g_rank == 0; }
+
+std::vector<std::string> farm_tasks(std::size_t n, const TaskRunner& run, const TaskProgress& progress,
+                                    const TaskDescription& describe) {
+  ++g_epoch;
+  if (g_rank != 0) {
+    serve(n, run);
+    return {};
+  }
+  try {
+    return farm(n, run, progress, describe);
+  } catch (const std::exception& e) {
+    // Workers wait for tasks: end the job rather than leave them hanging.
+    std::fprintf(stderr, "slosh: MPI task farm: %s\n", e.what());
+    MPI_Abort(MPI_COMM_WORLD, 1);
+    throw;
+  }
+}
 
 }  // namespace slosh

@@ -13,7 +13,10 @@
 
 #include "shipdynamics/Sweep.hpp"
 
+#include <functional>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace slosh {
 
@@ -24,5 +27,21 @@ bool mpi_launched();
 
 /// The task farm as a sweep source (call after mpi_launched() said true).
 std::shared_ptr<SweepSource> make_task_farm();
+
+/// True on rank 0 (the one that writes the files).
+bool mpi_rank0();
+
+using TaskRunner = std::function<std::string(std::size_t)>;                 ///< task i's result, as exact bytes
+using TaskProgress = std::function<void(std::size_t, const std::string&)>;  ///< rank 0, as task i arrives
+using TaskDescription = std::function<std::string(std::size_t)>;            ///< task i in words ("omega 6.14 rad/s")
+
+/// Any command's independent tasks 0..n-1 as the farm (what the sweep source
+/// uses; compare and forced too): every rank calls it alike; rank 0 hands
+/// out the indices, runs tasks itself meanwhile and returns every task's
+/// bytes in order (progress called as each arrives); a worker returns an
+/// empty vector. The first failing task's error is rethrown on rank 0 (in
+/// task order). describe names the tasks a stopped job had not delivered.
+std::vector<std::string> farm_tasks(std::size_t n, const TaskRunner& run, const TaskProgress& progress,
+                                    const TaskDescription& describe);
 
 }  // namespace slosh

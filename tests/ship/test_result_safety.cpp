@@ -78,7 +78,17 @@ long long_attribute(const std::string& file, const char* name) {
   return static_cast<long>(v);
 }
 
-const std::string kScene = data("scenes/barge_ballast.yaml");
+// The ballast barge with the study's protocol: these tests need runs whose
+// length --periods sets (with shooting, a sweep marches only its warm-up).
+const std::string& scene() {
+  static const std::string path = [] {
+    const std::string file = temp_dir("study-scene") + "/ballast_study.yaml";
+    std::ofstream(file) << "ship: " << data("ships/reference_barge.yaml")
+                        << "\nwaves: {steepness: 7.35e-3}\nsweep: {omega: [6.0], periods: 30, protocol: study}\n";
+    return file;
+  }();
+  return path;
+}
 
 /// A sweep run as a child process (pid of slosh itself), for the signal tests.
 pid_t start_sweep(const std::string& args, const std::string& err) {
@@ -121,12 +131,12 @@ TEST_CASE("DiskFullKeepsThePreviousResultAndExitsOne", "[cli][output][safety]") 
     ~Unmount() { std::system(("umount " + p).c_str()); }
   } unmount{full};
   // A first, small sweep fits (about 175 kB); the second (about 335 kB) does not fit beside it.
-  REQUIRE(run_slosh("sweep " + kScene + " --omega 6 --out " + full, d + "/err1") == 0);
+  REQUIRE(run_slosh("sweep " + scene() + " --omega 6 --out " + full, d + "/err1") == 0);
   const std::string csv = slurp(full + "/sweep.csv"), h5 = slurp(full + "/sweep.h5");
   REQUIRE(csv.size() > 100);
   CHECK(slosh::app::verify_result_set(full, "sweep").empty());
 
-  CHECK(run_slosh("sweep " + kScene + " --omega 6,6.5 --out " + full, d + "/err2") == 1);  // not a crash, not 0
+  CHECK(run_slosh("sweep " + scene() + " --omega 6,6.5 --out " + full, d + "/err2") == 1);  // not a crash, not 0
   const std::string err = slurp(d + "/err2");
   CHECK_THAT(err, Catch::Contains("No space left on device") && Catch::Contains("previous result files are unchanged"));
   CHECK_THAT(err, !Catch::Contains("wrote"));
@@ -136,7 +146,7 @@ TEST_CASE("DiskFullKeepsThePreviousResultAndExitsOne", "[cli][output][safety]") 
   CHECK(hidden_entries(full).empty());  // no temporaries, no lock left
 
   // A run's history does not fit either: the same.
-  CHECK(run_slosh("run " + kScene + " --omega 6 --out " + full, d + "/err3") == 1);
+  CHECK(run_slosh("run " + scene() + " --omega 6 --out " + full, d + "/err3") == 1);
   CHECK_FALSE(exists(full + "/run.csv"));
   CHECK(hidden_entries(full).empty());
 }
@@ -144,11 +154,11 @@ TEST_CASE("DiskFullKeepsThePreviousResultAndExitsOne", "[cli][output][safety]") 
 TEST_CASE("SigtermDuringASweepKeepsThePreviousResultAndAMarkedPartialOne", "[cli][output][safety]") {
   const std::string d = temp_dir("sigterm");
   const std::string out = d + "/out";
-  REQUIRE(run_slosh("sweep " + kScene + " --omega 6 --out " + out, d + "/err0") == 0);
+  REQUIRE(run_slosh("sweep " + scene() + " --omega 6 --out " + out, d + "/err0") == 0);
   const std::string csv = slurp(out + "/sweep.csv"), h5 = slurp(out + "/sweep.h5");
 
   // 3 long frequencies, one at a time: SIGTERM once the first has finished.
-  const pid_t pid = start_sweep(kScene + " --omega 6,6.5,7 --periods 1500 --jobs 1 --out " + out, d + "/err");
+  const pid_t pid = start_sweep(scene() + " --omega 6,6.5,7 --periods 1500 --jobs 1 --out " + out, d + "/err");
   const bool first_done = wait_for([&] { return slurp(d + "/err").find("sweep 1/3") != std::string::npos; }, 60);
   kill(pid, SIGTERM);
   const int code = wait_exit(pid);
@@ -168,16 +178,16 @@ TEST_CASE("SigtermDuringASweepKeepsThePreviousResultAndAMarkedPartialOne", "[cli
   CHECK_THAT(slurp(out + "/sweep.partial.manifest"), Catch::Contains("state partial"));
 
   // A complete sweep afterwards supersedes the stale partial set.
-  REQUIRE(run_slosh("sweep " + kScene + " --omega 6 --out " + out, d + "/err1") == 0);
+  REQUIRE(run_slosh("sweep " + scene() + " --omega 6 --out " + out, d + "/err1") == 0);
   CHECK_FALSE(exists(out + "/sweep.partial.csv"));
 }
 
 TEST_CASE("SigintBeforeAnyFrequencyFinishedExits130", "[cli][output][safety]") {
   const std::string d = temp_dir("sigint");
   const std::string out = d + "/out";
-  REQUIRE(run_slosh("sweep " + kScene + " --omega 6 --out " + out, d + "/err0") == 0);
+  REQUIRE(run_slosh("sweep " + scene() + " --omega 6 --out " + out, d + "/err0") == 0);
   const std::string csv = slurp(out + "/sweep.csv");
-  const pid_t pid = start_sweep(kScene + " --omega 6,6.5 --periods 5000 --jobs 2 --out " + out, d + "/err");
+  const pid_t pid = start_sweep(scene() + " --omega 6,6.5 --periods 5000 --jobs 2 --out " + out, d + "/err");
   const bool started = wait_for([&] { return exists(out + "/.slosh.lock"); }, 30);
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   kill(pid, SIGINT);
@@ -194,14 +204,14 @@ TEST_CASE("ASecondWriterToTheSameOutputFolderIsRefused", "[cli][output][safety]"
   const std::string out = d + "/out";
   {
     const slosh::app::OutputFolder held(out, "test");  // another writer holds the folder
-    CHECK(run_slosh("sweep " + kScene + " --omega 6 --out " + out, d + "/err") == 2);
+    CHECK(run_slosh("sweep " + scene() + " --omega 6 --out " + out, d + "/err") == 2);
     const std::string err = slurp(d + "/err");
     CHECK_THAT(err, Catch::Contains("another slosh is writing to this folder") && Catch::Contains("slosh test"));
     CHECK_THAT(err, !Catch::Contains("sweep 1/"));  // refused before computing
     CHECK_FALSE(exists(out + "/sweep.csv"));
   }
   CHECK_FALSE(exists(out + "/.slosh.lock"));  // released and removed
-  CHECK(run_slosh("sweep " + kScene + " --omega 6 --out " + out, d + "/err2") == 0);
+  CHECK(run_slosh("sweep " + scene() + " --omega 6 --out " + out, d + "/err2") == 0);
   CHECK(hidden_entries(out).empty());
 }
 
@@ -217,12 +227,12 @@ TEST_CASE("TheOutputFolderIsCheckedBeforeComputing", "[cli][output][safety]") {
   };
   for (const auto& [out, why] : cases) {
     INFO(out);
-    CHECK(run_slosh("sweep " + kScene + " --omega 6,6.5 --out '" + out + "'", d + "/err") == 2);
+    CHECK(run_slosh("sweep " + scene() + " --omega 6,6.5 --out '" + out + "'", d + "/err") == 2);
     const std::string err = slurp(d + "/err");
     CHECK_THAT(err, Catch::Contains("--out") && Catch::Contains(why));
     CHECK_THAT(err, !Catch::Contains("sweep 1/"));
   }
-  CHECK(run_slosh("run " + kScene + " --omega 6 --out " + d + "/file", d + "/err") == 2);
+  CHECK(run_slosh("run " + scene() + " --omega 6 --out " + d + "/file", d + "/err") == 2);
   CHECK(run_slosh("forced " + data("scenes/barge_case1_multimodal.yaml") + " --omega 5 --amplitude-deg 1 --out " + d +
                   "/file",
               d + "/err") == 2);
@@ -230,7 +240,7 @@ TEST_CASE("TheOutputFolderIsCheckedBeforeComputing", "[cli][output][safety]") {
 
 TEST_CASE("CompareRefusesDuplicateUnsafeAndEmptyLabels", "[cli][output][safety]") {
   const std::string d = temp_dir("labels");
-  const std::string two = kScene + " " + kScene + " --omega 6 --out " + d + "/out";
+  const std::string two = scene() + " " + scene() + " --omega 6 --out " + d + "/out";
   for (const std::string labels : {"a,a", "../a,b", "a/b,c", ",b", ".a,b"}) {
     INFO(labels);
     CHECK(run_slosh("compare " + two + " --labels '" + labels + "'", d + "/err") == 2);

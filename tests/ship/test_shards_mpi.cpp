@@ -67,9 +67,12 @@ TEST_CASE("mpirun -n 3 slosh sweep gives the serial sweep files bit for bit", "[
 TEST_CASE("A killed MPI rank is reported with the frequencies rank 0 never received", "[mpi]") {
   const std::string dir = temp_dir("mpi-kill");
   const std::string exe = SLOSH_EXE;
-  // Six frequencies of about a second each (more under load): rank 1 is
-  // killed while it runs one.
-  const std::string cmd = mpirun(3) + exe + " sweep " + data("scenes/barge_ballast.yaml") +
+  // Six frequencies of about a second each (more under load: 400 periods
+  // marched by the study's protocol; shooting would take a fraction of
+  // that): rank 1 is killed while it runs one.
+  std::ofstream(dir + "/study.yaml") << "ship: " << data("ships/reference_barge.yaml")
+                                     << "\nwaves: {steepness: 7.35e-3}\nsweep: {omega: [6.14], protocol: study}\n";
+  const std::string cmd = mpirun(3) + exe + " sweep " + dir + "/study.yaml" +
                           " --omega 4.61,5.37,6.14,6.52,7.29,8.06 --periods 400 --out " + dir + "/out";
   REQUIRE(exit_code("(" + cmd + " > " + dir + "/out.txt 2> " + dir + "/err.txt & echo $! > " + dir +
                     "/pid; wait $!; echo $? > " + dir + "/rc) > /dev/null 2>&1 &") == 0);
@@ -91,7 +94,32 @@ TEST_CASE("A killed MPI rank is reported with the frequencies rank 0 never recei
   const std::string err = read_text(dir + "/err.txt");
   INFO(err);
   CHECK(std::atoi(read_text(dir + "/rc").c_str()) != 0);
-  CHECK(err.find("before rank 0 received every frequency; missing:") != std::string::npos);
+  CHECK(err.find("before rank 0 received every task; missing:") != std::string::npos);
+  CHECK(err.find(" rad/s (index ") != std::string::npos);  // the frequency in words
   CHECK(err.find("on rank 1)") != std::string::npos);
   CHECK_FALSE(file_exists(dir + "/out/sweep.csv"));
+}
+
+TEST_CASE("mpirun -n 3 slosh compare and slosh forced give the serial files bit for bit", "[mpi]") {
+  const std::string dir = temp_dir("mpi-tasks");
+  const std::string exe = SLOSH_EXE;
+  // compare: tasks scene x frequency, farmed together.
+  const std::string cmp = data("scenes/barge_ballast.yaml") + " " + data("scenes/barge_case1_multimodal.yaml") +
+                          " --labels ballast,mm --omega 5.37,6.14,7.29";
+  REQUIRE(exit_code(exe + " compare " + cmp + " --out " + dir + "/cs > /dev/null 2>&1") == 0);
+  const std::string err = dir + "/mpi.err";
+  REQUIRE(exit_code(mpirun(3) + exe + " compare " + cmp + " --out " + dir + "/cm > /dev/null 2> " + err) == 0);
+  CHECK(read_text(err).find("MPI task farm, 3 ranks (rank 0 runs tasks too), 6 tasks") != std::string::npos);
+  REQUIRE(file_exists(dir + "/cs/compare.csv"));
+  CHECK(read_text(dir + "/cm/compare.csv") == read_text(dir + "/cs/compare.csv"));
+  for (const char* l : {"ballast", "mm"})
+    CHECK(csv_without_wall(dir + "/cm/" + l + "/sweep.csv") == csv_without_wall(dir + "/cs/" + l + "/sweep.csv"));
+  // forced: the frequencies.
+  const std::string fr = data("scenes/barge_case1_multimodal.yaml") + " --omega 5,8,11,12 --amplitude-deg 1 --periods 6";
+  REQUIRE(exit_code(exe + " forced " + fr + " --out " + dir + "/fs > /dev/null 2>&1") == 0);
+  REQUIRE(exit_code(mpirun(3) + exe + " forced " + fr + " --out " + dir + "/fm > /dev/null 2>&1") == 0);
+  CHECK(csv_without_wall(dir + "/fm/forced.csv") == csv_without_wall(dir + "/fs/forced.csv"));
+  const std::string serial_h5 = h5_without_wall(dir + "/fs/forced.h5");
+  REQUIRE(serial_h5.find("omega_03") != std::string::npos);
+  CHECK(h5_without_wall(dir + "/fm/forced.h5") == serial_h5);
 }

@@ -36,12 +36,17 @@ inline std::string read_text(const std::string& path) {
 
 inline bool file_exists(const std::string& path) { return std::ifstream(path).good(); }
 
-/// The CSV without its wall_s column, byte for byte otherwise.
+/// The CSV without its wall_s column, byte for byte otherwise (comment lines,
+/// "# ...", before the header kept whole).
 inline std::string csv_without_wall(const std::string& path) {
   std::istringstream in(read_text(path));
   std::string line, out;
   int wall = -1;
-  for (bool header = true; std::getline(in, line); header = false) {
+  for (bool header = true; std::getline(in, line);) {
+    if (header && line.rfind("#", 0) == 0) {
+      out += line + "\n";
+      continue;
+    }
     std::vector<std::string> cells;
     std::string cell;
     std::istringstream ls(line);
@@ -52,6 +57,7 @@ inline std::string csv_without_wall(const std::string& path) {
     for (std::size_t i = 0; i < cells.size(); ++i)
       if (static_cast<int>(i) != wall) out += cells[i] + ",";
     out += "\n";
+    header = false;
   }
   return out;
 }

@@ -126,9 +126,15 @@ TEST_CASE("BallastSweepSteadyAmplitudeIsTheIndependentPeriodicOrbit", "[ship][st
     CHECK(column(app::sweep_table(), "steady_method", pts[i]) == 1);  // shooting
     CHECK(amp == Approx(ref.amplitude * kDeg).epsilon(1e-5));
     CHECK(std::abs(fl - ref.floquet_max) < 1e-3);
+    // Only the warm-up was marched (issue 14): no 30-period march beside the shooting.
+    CHECK(column(app::sweep_table(), "periods_run", pts[i]) == sc.ramp_periods + sc.steady.warmup_periods);
   }
-  // The study's protocol is still there, and 36 % high at 9.21 rad/s (issue 14).
-  CHECK(column(app::sweep_table(), "last_periods_amplitude_deg", pts.back()) ==
+  // The study's 30-period protocol, run on its own, is 36 % high at 9.21 rad/s (issue 14).
+  RollScene study = sc;
+  study.steady.protocol = SteadyProtocol::Study;
+  const WaveRunResult s30 = run_wave(study, 9.21);
+  CHECK(s30.periods_run == 30);
+  CHECK(s30.steady_state.amplitude * kDeg ==
         Approx(1.36 * column(app::sweep_table(), "roll_amplitude_deg", pts.back())).epsilon(0.01));
 }
 
@@ -208,17 +214,24 @@ TEST_CASE("ExtrapolationRefusesADriftThatLooksSettled", "[ship][steady]") {
 TEST_CASE("EarlyStopOnTheExtrapolationLandsWithinTheToleranceOfTheOrbit", "[ship][steady]") {
   const TankRegistry tanks = {{"none", no_tank_type()}};
   RollScene sc = load_scene(test::data("scenes/barge_ballast.yaml"), tanks);
+  const RollScene shooting = sc;
   sc.steady.early_stop = true;
   sc.steady.periods = 300;
+  sc.steady.shooting = false;  // march and extrapolate, as for a sub-stepped tank
   for (double w : {4.61, 9.21}) {
     const WaveRunResult r = run_wave(sc, w);
+    const WaveRunResult orbit = run_wave(shooting, w);
+    REQUIRE(orbit.steady_state.method == SteadyMethod::Shooting);
     REQUIRE(r.run.stopped_early);
     const double T = 2 * M_PI / w;
     const AmplitudeExtrapolation x =
         extrapolate_amplitude(steady_amplitude(r.run, T, r.periods_run, 1.0).per_period);
     INFO("omega " << w << ": stopped after " << r.periods_run << " periods at " << x.amplitude * kDeg << " +- "
-                  << x.uncertainty * kDeg << " deg; orbit " << r.steady_state.amplitude * kDeg << " deg");
+                  << x.uncertainty * kDeg << " deg; orbit " << orbit.steady_state.amplitude * kDeg << " deg");
     REQUIRE(x.good);
-    CHECK(std::abs(x.amplitude - r.steady_state.amplitude) <= sc.steady.periodic_tolerance * r.steady_state.amplitude);
+    CHECK(r.steady_state.method == SteadyMethod::Extrapolated);
+    CHECK(r.steady_state.amplitude == x.amplitude);
+    const double A = orbit.steady_state.amplitude;
+    CHECK(std::abs(x.amplitude - A) <= sc.steady.periodic_tolerance * A);
   }
 }
