@@ -245,7 +245,7 @@ int main(int argc, char** argv) {
     steady.steady.protocol = SteadyProtocol::Steady;
     steady.steady.early_stop = false;
     t0 = std::chrono::steady_clock::now();
-    const WaveRunResult sw = run_wave(steady, w);
+    const WaveRunResult sw = run_wave(steady, w, {}, WaveRunExtent::SteadyOnly);  // what a sweep runs
     const double wall_shoot = seconds_since(t0);
     const SteadyEstimate& o = sw.steady_state;
     const long periods_steady = sw.periods_run + o.orbit_periods;
