@@ -3,6 +3,7 @@
 
 #include "PrescribedRoll.hpp"
 #include "ReferenceTank.hpp"
+#include "shipdynamics/ForcedRoll.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -120,4 +121,37 @@ TEST_CASE("NearResonantForcedAmplitudeFollowsTheHarmonicBalance", "[multimodal]"
   INFO("first harmonic " << A << " m, harmonic balance " << A_hb << " m, linear " << A_lin << " m");
   CHECK(std::abs(A - A_hb) < 2e-3 * A_hb);
   CHECK(std::abs(A - A_hb) < 0.1 * std::abs(A_hb - A_lin));  // the balance explains the nonlinear shift
+}
+
+TEST_CASE("ForcedRigSteadyHarmonicOfTheMultimodalTankIsWhereALongMarchSettles", "[multimodal][forced][steady]") {
+  // The damped 11-mode tank above on the rig, theta = 0.01 sin(w t) at
+  // w = 0.9 sigma_1, 10 periods: the harmonic of its periodic orbit by
+  // shooting against an independent long march (the study's protocol) of
+  // N periods, floquet_max^N < 1e-10, and against the last 3 of the 10
+  // periods, which still carry the start transient.
+  auto p = reference_tank(0.0, 11);
+  p.damping_ratios.assign(11, 0.02);
+  MultimodalTank tank(p);
+  ForcedRollSettings s;
+  s.amplitude = 0.01;
+  s.omega = 0.9 * tank.natural_frequency();
+  s.periods = 10;
+  s.samples_per_period = 128;
+  s.solver.rtol = 1e-10;
+  s.solver.atol = 1e-14;
+  const ForcedRollResult r = run_forced_roll(tank, s);
+  REQUIRE(r.steady_method == SteadyMethod::Shooting);
+  REQUIRE(r.floquet_max > 0.5);
+  REQUIRE(r.floquet_max < 0.95);
+  ForcedRollSettings lng = s;
+  lng.steady = false;
+  lng.periods = 10 + static_cast<int>(std::ceil(std::log(1e-10) / std::log(r.floquet_max)));
+  MultimodalTank tank2(p);
+  const ForcedRollResult L = run_forced_roll(tank2, lng);
+  INFO("shooting " << r.harmonic.amplitude << " N m at " << r.harmonic.phase_lag << " rad (floquet " << r.floquet_max
+                   << "); " << lng.periods << " periods marched " << L.harmonic.amplitude << " N m at "
+                   << L.harmonic.phase_lag << " rad; last 3 of 10: " << r.last_periods.amplitude);
+  CHECK(r.harmonic.amplitude == Approx(L.harmonic.amplitude).epsilon(1e-6));
+  CHECK(std::abs(r.harmonic.phase_lag - L.harmonic.phase_lag) < 1e-6);
+  CHECK(std::abs(r.last_periods.amplitude - L.harmonic.amplitude) > 1e-4 * L.harmonic.amplitude);
 }
