@@ -7,6 +7,8 @@
 
 #include "apps/Commands.hpp"
 #include "apps/ResultFiles.hpp"
+#include "apps/Shard.hpp"
+#include "shipdynamics/SweepRecord.hpp"
 #include "shipdynamics/RollEquation.hpp"
 #include "shipdynamics/Sweep.hpp"
 
@@ -47,7 +49,11 @@ const char* kHelp =
     "tank_frequency_ratio (first sloshing frequency / w_n), peak_roll_deg,\n"
     "roll_at_natural_deg, failed, best), DIR/design.h5 (every candidate's\n"
     "sweep; the confirmation under confirm/), DIR/confirm.csv with --confirm.\n"
-    "Plot: tools/plot_design.py DIR/design.png DIR/design.csv.\n";
+    "Plot: tools/plot_design.py DIR/design.png DIR/design.csv.\n"
+    "--shard K/N runs only candidates i with i mod N = K-1 and writes DIR/design.shard\n"
+    "alone, for `slosh merge` (which then runs the confirmation, if any); under mpirun\n"
+    "or srun the candidates run as an MPI task farm and rank 0 writes the files (and\n"
+    "runs the confirmation).\n";
 
 std::string read_text(const std::string& path) {
   std::ifstream f(path);
@@ -157,6 +163,31 @@ void write_candidate(H5Writer& h5, hid_t g, const Candidate& c, bool best) {
   h5.dataset(g, "periodic", c.periodic, "1");
 }
 
+/// A candidate's result as exact bytes (the shards' and the MPI farm's task result).
+std::string candidate_bytes(const Candidate& c) {
+  ByteWriter w;
+  for (double v : {c.depth, c.breadth, c.liquid_mass, c.ratio, c.peak_deg, c.natural_deg, c.wall_s}) w.f64(v);
+  w.u64(c.failed);
+  w.text(c.failure);
+  w.doubles(c.omega);
+  w.doubles(c.roll_deg);
+  w.doubles(c.periodic);
+  return w.bytes();
+}
+
+Candidate candidate_from_bytes(const std::string& b) {
+  ByteReader r(b, "design task");
+  Candidate c;
+  for (double* v : {&c.depth, &c.breadth, &c.liquid_mass, &c.ratio, &c.peak_deg, &c.natural_deg, &c.wall_s}) *v = r.f64();
+  c.failed = r.u64() != 0;
+  c.failure = r.text();
+  c.omega = r.doubles();
+  c.roll_deg = r.doubles();
+  c.periodic = r.doubles();
+  if (!r.done()) r.fail("trailing bytes");
+  return c;
+}
+
 std::vector<std::string> csv_row(const Candidate& c, bool best) {
   return {num(c.depth),   num(c.breadth),     num(c.liquid_mass), num(c.ratio),
           num(c.peak_deg), num(c.natural_deg), c.failed ? "1" : "0", best ? "1" : "0"};
@@ -167,7 +198,8 @@ std::vector<std::string> csv_row(const Candidate& c, bool best) {
 int cmd_design(const Args& a) {
   if (a.help()) return std::fputs(kHelp, stdout), kOk;
   return guarded("design", [&] {
-    a.allow({"fill-depths", "breadths", "model", "confirm", "omega", "jobs", "out"});
+    a.allow({"fill-depths", "breadths", "model", "confirm", "omega", "jobs", "out", "shard"});
+    if (const auto s = a.get("shard")) ShardSpec::parse(*s);  // a bad --shard is refused before anything is read
     Study st;
     st.path = a.scene();
     const std::string text = read_text(st.path);
@@ -243,23 +275,49 @@ int cmd_design(const Args& a) {
         c.breadth = b;
         cands.push_back(c);
       }
+    // Tasks: the candidates, all here, a shard, the MPI farm or a merge (apps/Shard.hpp).
+    TaskSplit split(a, "design", cands.size(), {"fill-depths", "breadths", "model", "confirm", "omega"});
+    const std::vector<std::string> texts = {base_text};
+    split.check_scenes(texts);
     const auto t0 = std::chrono::steady_clock::now();
-    std::atomic<std::size_t> next{0};
     std::mutex io;
     std::size_t done = 0;
-    auto worker = [&] {
-      for (std::size_t i; (i = next++) < cands.size();) {
-        st.run(cands[i], model);
-        std::lock_guard<std::mutex> lock(io);
-        const Candidate& c = cands[i];
-        std::fprintf(stderr, "design %zu/%zu: depth %.4g m, breadth %.4g m: peak %.4g deg, at w_n %.4g deg%s (%.2f s)\n",
-                     ++done, cands.size(), c.depth, c.breadth, c.peak_deg, c.natural_deg,
-                     c.failed ? (", FAILED: " + c.failure).c_str() : "", c.wall_s);
-      }
+    auto report = [&](const Candidate& c) {
+      std::lock_guard<std::mutex> lock(io);
+      std::fprintf(stderr, "design %zu/%zu: depth %.4g m, breadth %.4g m: peak %.4g deg, at w_n %.4g deg%s (%.2f s)\n",
+                   ++done, cands.size(), c.depth, c.breadth, c.peak_deg, c.natural_deg,
+                   c.failed ? (", FAILED: " + c.failure).c_str() : "", c.wall_s);
     };
-    std::vector<std::thread> pool;
-    for (int j = 0; j < std::min<int>(jobs, static_cast<int>(cands.size())); ++j) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
+    if (split.mode() == TaskSplit::Mode::Here) {
+      std::atomic<std::size_t> next{0};
+      auto worker = [&] {
+        for (std::size_t i; (i = next++) < cands.size();) {
+          st.run(cands[i], model);
+          report(cands[i]);
+        }
+      };
+      std::vector<std::thread> pool;
+      for (int j = 0; j < std::min<int>(jobs, static_cast<int>(cands.size())); ++j) pool.emplace_back(worker);
+      for (auto& t : pool) t.join();
+    } else {
+      const std::vector<std::string> results = split.run(
+          [&](std::size_t i) {
+            Candidate c = cands[i];
+            st.run(c, model);
+            return candidate_bytes(c);
+          },
+          [&](std::size_t i, const std::string& b) {
+            cands[i] = candidate_from_bytes(b);
+            report(cands[i]);
+          },
+          [&](std::size_t i) { return "candidate depth " + num(cands[i].depth) + " m, breadth " + num(cands[i].breadth) + " m"; });
+      if (split.mode() == TaskSplit::Mode::Shard) {
+        make_directory(a.out_dir());
+        split.write_record(a.out_dir(), texts, results);
+        return kOk;
+      }
+      if (!split.writes_results()) return kOk;  // an MPI worker: rank 0 writes the files
+    }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     int best = -1;

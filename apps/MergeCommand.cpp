@@ -21,8 +21,10 @@ const char* kHelp =
     "usage: slosh merge DIR1 DIR2 [...] [--out DIR]\n"
     "Joins the output folders of `slosh sweep SCENE --shard K/N` (every K from\n"
     "1 to N, each once) into DIR/sweep.csv and DIR/sweep.h5, the files one\n"
-    "`slosh sweep SCENE` writes; likewise the shards of `slosh compare` and\n"
-    "`slosh forced` (DIR/compare.shard, DIR/forced.shard) into their files. Refuses (exit 3, nothing written) shards of\n"
+    "`slosh sweep SCENE` writes; likewise the shards of `slosh compare`,\n"
+    "`slosh forced` and `slosh design` (DIR/compare.shard, forced.shard,\n"
+    "design.shard) into their files (design: the confirmation runs here).\n"
+    "Refuses (exit 3, nothing written) shards of\n"
     "different scenes, frequencies, options or slosh versions, a shard given\n"
     "twice and missing shards (named with their frequencies). The scene file\n"
     "must still resolve to the text the shards ran. DIR defaults to ./out.\n";
@@ -71,7 +73,7 @@ int merge_tasks(const std::vector<TaskShardRecord>& shards, const std::string& o
   for (std::string& w : words) argv.push_back(w.data());
   const Args args(static_cast<int>(argv.size()) - 1, argv.data() + 1);
   set_task_replay(std::make_shared<const TaskShardRecord>(first), std::move(results));
-  const int rc = first.command == "compare" ? cmd_compare(args) : cmd_forced(args);
+  const int rc = first.command == "compare" ? cmd_compare(args) : first.command == "forced" ? cmd_forced(args) : cmd_design(args);
   set_task_replay(nullptr, {});
   return rc;
 }

@@ -253,10 +253,10 @@ void TaskSplit::write_record(const std::string& dir, const std::vector<std::stri
 
 bool read_task_shard_record(const std::string& dir, TaskShardRecord& rec) {
   std::string all;
-  for (const char* c : {"compare", "forced"}) {
+  for (const char* c : {"compare", "forced", "design"}) {
     std::ifstream in(dir + "/" + c + ".shard", std::ios::binary);
     if (!in) continue;
-    if (!rec.file.empty()) throw SceneError(dir + ": holds both compare.shard and forced.shard");
+    if (!rec.file.empty()) throw SceneError(dir + ": holds the shards of two commands");
     rec.file = dir + "/" + c + ".shard";
     std::stringstream ss;
     ss << in.rdbuf();

@@ -54,9 +54,9 @@ class SweepSplit {
   bool farm_ = false;
 };
 
-/// How `slosh compare` and `slosh forced` spread their independent tasks
-/// (compare: scene x frequency, task s * frequencies + i; forced: the
-/// frequencies): all here (the default: the command runs them its own way),
+/// How `slosh compare`, `slosh forced` and `slosh design` spread their
+/// independent tasks (compare: scene x frequency, task s * frequencies + i;
+/// forced: the frequencies; design: the candidates): all here (the default: the command runs them its own way),
 /// one shard (--shard K/N: tasks i with i % N == K - 1; the shard writes
 /// only DIR/COMMAND.shard, its tasks' exact results, for `slosh merge`), the
 /// MPI task farm (under mpirun or srun; rank 0 writes the files), or the
@@ -66,7 +66,7 @@ class SweepSplit {
 class TaskSplit {
  public:
   enum class Mode { Here, Shard, Farm, Replay };
-  /// a: the command line; command: "compare" or "forced"; tasks: how many;
+  /// a: the command line; command: "compare", "forced" or "design"; tasks: how many;
   /// options: the command's options that change its results (recorded and checked by merge).
   TaskSplit(const Args& a, const std::string& command, std::size_t tasks, const std::vector<std::string>& options);
   Mode mode() const { return mode_; }
@@ -91,7 +91,7 @@ class TaskSplit {
   std::vector<std::string> words_;  ///< positional arguments and result-changing options, as given
 };
 
-/// A compare or forced shard's record (DIR/COMMAND.shard), as read back.
+/// A compare, forced or design shard's record (DIR/COMMAND.shard), as read back.
 struct TaskShardRecord {
   std::string file, command, version, cwd;
   std::vector<std::string> words, scene_texts;
@@ -101,7 +101,7 @@ struct TaskShardRecord {
   std::vector<std::string> results;  ///< of indices, in that order
 };
 
-/// Reads DIR/compare.shard or DIR/forced.shard, whichever is there (throws
+/// Reads DIR/compare.shard, forced.shard or design.shard, whichever is there (throws
 /// SceneError for a bad one); false when DIR holds neither (a sweep's shard, or no shard).
 bool read_task_shard_record(const std::string& dir, TaskShardRecord& out);
 

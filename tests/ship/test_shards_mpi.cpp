@@ -100,7 +100,7 @@ TEST_CASE("A killed MPI rank is reported with the frequencies rank 0 never recei
   CHECK_FALSE(file_exists(dir + "/out/sweep.csv"));
 }
 
-TEST_CASE("mpirun -n 3 slosh compare and slosh forced give the serial files bit for bit", "[mpi]") {
+TEST_CASE("mpirun -n 3 slosh compare forced and design give the serial files bit for bit", "[mpi]") {
   const std::string dir = temp_dir("mpi-tasks");
   const std::string exe = SLOSH_EXE;
   // compare: tasks scene x frequency, farmed together.
@@ -122,4 +122,12 @@ TEST_CASE("mpirun -n 3 slosh compare and slosh forced give the serial files bit 
   const std::string serial_h5 = h5_without_wall(dir + "/fs/forced.h5");
   REQUIRE(serial_h5.find("omega_03") != std::string::npos);
   CHECK(h5_without_wall(dir + "/fm/forced.h5") == serial_h5);
+  // design: the candidates.
+  const std::string des = data("scenes/barge_case1_multimodal.yaml") +
+                          " --fill-depths 0.056,0.07 --omega 6.14,6.52 --confirm off";
+  REQUIRE(exit_code(exe + " design " + des + " --out " + dir + "/ds > /dev/null 2>&1") == 0);
+  REQUIRE(exit_code(mpirun(3) + exe + " design " + des + " --out " + dir + "/dm > /dev/null 2>&1") == 0);
+  REQUIRE(file_exists(dir + "/ds/design.csv"));
+  CHECK(read_text(dir + "/dm/design.csv") == read_text(dir + "/ds/design.csv"));
+  CHECK(h5_without_wall(dir + "/dm/design.h5") == h5_without_wall(dir + "/ds/design.h5"));
 }

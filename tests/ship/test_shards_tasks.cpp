@@ -23,6 +23,11 @@ std::string forced_args() {
   return data("scenes/barge_case1_multimodal.yaml") + " --omega 5,8,11,12,13 --amplitude-deg 1 --periods 8";
 }
 
+/// Three case-1 tank depths (the shallowest refused by its model: a failed candidate travels too).
+std::string design_args() {
+  return data("scenes/barge_case1_multimodal.yaml") + " --fill-depths 0.04,0.056,0.07 --omega 5.76,6.14,6.52 --confirm off";
+}
+
 struct Runs {
   std::string dir, exe = SLOSH_EXE, command, args;
   int serial_rc = -1;
@@ -41,6 +46,11 @@ struct Runs {
 
 const Runs& compare_runs() {
   static const Runs r("compare", compare_args());
+  return r;
+}
+
+const Runs& design_runs() {
+  static const Runs r("design", design_args());
   return r;
 }
 
@@ -84,6 +94,21 @@ TEST_CASE("Forced shards 1/3 2/3 3/3 merged give the serial forced files bit for
   const std::string serial_h5 = h5_without_wall(r.dir + "/serial/forced.h5");
   REQUIRE(serial_h5.find("omega_04") != std::string::npos);
   CHECK(h5_without_wall(out + "/forced.h5") == serial_h5);
+}
+
+TEST_CASE("Design shards 1/3 2/3 3/3 merged give the serial design files bit for bit", "[shards]") {
+  const Runs& r = design_runs();
+  REQUIRE(r.serial_rc == 0);
+  REQUIRE(r.shard_rc == std::vector<int>{0, 0, 0});
+  CHECK_FALSE(file_exists(r.shard(1) + "/design.csv"));
+  const std::string out = r.dir + "/merged";
+  REQUIRE(r.merge(r.shard(2) + " " + r.shard(1) + " " + r.shard(3), out, r.dir + "/merge.err") == 0);
+  const std::string serial = read_text(r.dir + "/serial/design.csv");
+  REQUIRE(serial.find("\n0.07,") != std::string::npos);
+  CHECK(read_text(out + "/design.csv") == serial);  // no wall time in it
+  const std::string serial_h5 = h5_without_wall(r.dir + "/serial/design.h5");
+  REQUIRE(serial_h5.find("candidate_02") != std::string::npos);
+  CHECK(h5_without_wall(out + "/design.h5") == serial_h5);
 }
 
 TEST_CASE("A missing compare or forced shard or one of another run is refused", "[shards]") {
