@@ -43,8 +43,9 @@ def sph(paths):
     print("|---|---|---|---|---|---|---|---|---|---|")
     for p in paths:
         for c in rows(p)[1:]:
+            study = c[4] if c[4] != "0" else "none within 60"
             stop = c[7] if c[7] != "0" else "none within 60"
-            print(f"| {c[0]} | {c[1]} | {c[3]} | {c[4]} | {c[6]} | {stop} | {c[10]} | {c[9]} | {c[11]} | `{p}` |")
+            print(f"| {c[0]} | {c[1]} | {c[3]} | {study} | {c[6]} | {stop} | {c[10]} | {c[9]} | {c[11]} | `{p}` |")
 
 
 def main(argv):
