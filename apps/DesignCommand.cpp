@@ -47,7 +47,8 @@ const char* kHelp =
     "           settings: {MODEL: {...}}}   # the model's tank sub-mapping, e.g. sph: {particles: 400}\n"
     "Writes DIR/design.csv (fill_depth [m], breadth [m], liquid_mass [kg],\n"
     "tank_frequency_ratio (first sloshing frequency / w_n), peak_roll_deg,\n"
-    "roll_at_natural_deg, failed, best), DIR/design.h5 (every candidate's\n"
+    "roll_at_natural_deg, failed, best, peak_steady_method and natural_steady_method:\n"
+    "the steady_method codes of sweep.csv behind those two figures), DIR/design.h5 (every candidate's\n"
     "sweep; the confirmation under confirm/), DIR/confirm.csv with --confirm.\n"
     "Plot: tools/plot_design.py DIR/design.png DIR/design.csv.\n"
     "--shard K/N runs only candidates i with i mod N = K-1 and writes DIR/design.shard\n"
@@ -86,6 +87,8 @@ struct Candidate {
   bool failed = false;
   std::string failure;
   std::vector<double> omega, roll_deg, periodic;
+  std::vector<double> method;  ///< each frequency's steady_method code (sweep.csv)
+  double peak_method = std::numeric_limits<double>::quiet_NaN(), natural_method = std::numeric_limits<double>::quiet_NaN();
   double wall_s = 0;
 };
 
@@ -127,6 +130,8 @@ struct Study {
         c.omega.push_back(p.result.omega);
         c.roll_deg.push_back(p.result.steady_state.amplitude * 180 / M_PI);  // sweep.csv's roll_amplitude_deg
         c.periodic.push_back(p.result.steady.periodic ? 1 : 0);
+        c.method.push_back(static_cast<int>(p.result.steady_state.method));
+        if (c.roll_deg.back() > c.peak_deg) c.peak_method = c.method.back();
         c.peak_deg = std::max(c.peak_deg, c.roll_deg.back());
         if (!p.result.run.failure.empty() && !c.failed) {
           c.failed = true;
@@ -135,6 +140,7 @@ struct Study {
       }
       const WaveRunResult r = run_wave(sc, wn, {}, WaveRunExtent::SteadyOnly);
       c.natural_deg = r.steady_state.amplitude * 180 / M_PI;
+      c.natural_method = static_cast<int>(r.steady_state.method);
       if (!r.run.failure.empty() && !c.failed) {
         c.failed = true;
         c.failure = "omega_n: " + r.run.failure;
@@ -161,36 +167,44 @@ void write_candidate(H5Writer& h5, hid_t g, const Candidate& c, bool best) {
   h5.dataset(g, "omega", c.omega, "rad/s");
   h5.dataset(g, "roll_amplitude_deg", c.roll_deg, "deg");
   h5.dataset(g, "periodic", c.periodic, "1");
+  h5.dataset(g, "steady_method", c.method, "code");
 }
 
 /// A candidate's result as exact bytes (the shards' and the MPI farm's task result).
 std::string candidate_bytes(const Candidate& c) {
   ByteWriter w;
-  for (double v : {c.depth, c.breadth, c.liquid_mass, c.ratio, c.peak_deg, c.natural_deg, c.wall_s}) w.f64(v);
+  for (double v : {c.depth, c.breadth, c.liquid_mass, c.ratio, c.peak_deg, c.natural_deg, c.wall_s, c.peak_method,
+                   c.natural_method})
+    w.f64(v);
   w.u64(c.failed);
   w.text(c.failure);
   w.doubles(c.omega);
   w.doubles(c.roll_deg);
   w.doubles(c.periodic);
+  w.doubles(c.method);
   return w.bytes();
 }
 
 Candidate candidate_from_bytes(const std::string& b) {
   ByteReader r(b, "design task");
   Candidate c;
-  for (double* v : {&c.depth, &c.breadth, &c.liquid_mass, &c.ratio, &c.peak_deg, &c.natural_deg, &c.wall_s}) *v = r.f64();
+  for (double* v : {&c.depth, &c.breadth, &c.liquid_mass, &c.ratio, &c.peak_deg, &c.natural_deg, &c.wall_s,
+                    &c.peak_method, &c.natural_method})
+    *v = r.f64();
   c.failed = r.u64() != 0;
   c.failure = r.text();
   c.omega = r.doubles();
   c.roll_deg = r.doubles();
   c.periodic = r.doubles();
+  c.method = r.doubles();
   if (!r.done()) r.fail("trailing bytes");
   return c;
 }
 
 std::vector<std::string> csv_row(const Candidate& c, bool best) {
-  return {num(c.depth),   num(c.breadth),     num(c.liquid_mass), num(c.ratio),
-          num(c.peak_deg), num(c.natural_deg), c.failed ? "1" : "0", best ? "1" : "0"};
+  auto code = [](double m) { return std::isfinite(m) ? std::to_string(static_cast<int>(m)) : num(m); };
+  return {num(c.depth),    num(c.breadth),     num(c.liquid_mass),   num(c.ratio),          num(c.peak_deg),
+          num(c.natural_deg), c.failed ? "1" : "0", best ? "1" : "0", code(c.peak_method), code(c.natural_method)};
 }
 
 }  // namespace
@@ -337,14 +351,14 @@ int cmd_design(const Args& a) {
     const std::string dir = a.out_dir();
     make_directory(dir);
     CsvTable t;
-    t.header = {"fill_depth", "breadth", "liquid_mass", "tank_frequency_ratio",
-                "peak_roll_deg", "roll_at_natural_deg", "failed", "best"};
+    t.header = {"fill_depth", "breadth", "liquid_mass", "tank_frequency_ratio", "peak_roll_deg",
+                "roll_at_natural_deg", "failed", "best", "peak_steady_method", "natural_steady_method"};
     for (std::size_t i = 0; i < cands.size(); ++i) t.add(csv_row(cands[i], static_cast<int>(i) == best));
     t.write(dir + "/design.csv");
     if (confirming) {
       CsvTable c;
-      c.header = {"model", "fill_depth", "breadth", "liquid_mass", "tank_frequency_ratio",
-                  "peak_roll_deg", "roll_at_natural_deg", "failed", "best"};
+      c.header = {"model", "fill_depth", "breadth", "liquid_mass", "tank_frequency_ratio", "peak_roll_deg",
+                  "roll_at_natural_deg", "failed", "best", "peak_steady_method", "natural_steady_method"};
       std::vector<std::string> row = csv_row(conf, true);
       row.insert(row.begin(), confirm);
       c.add(row);

@@ -62,7 +62,13 @@ TEST_CASE("slosh design writes one row per candidate and picks the least peak ro
   const auto rows = read_csv(d + "/out/design.csv");
   REQUIRE(rows.size() == 4);
   CHECK(rows[0] == std::vector<std::string>{"fill_depth", "breadth", "liquid_mass", "tank_frequency_ratio",
-                                            "peak_roll_deg", "roll_at_natural_deg", "failed", "best"});
+                                            "peak_roll_deg", "roll_at_natural_deg", "failed", "best",
+                                            "peak_steady_method", "natural_steady_method"});
+  // A sub-stepped tank's figures: extrapolated (2) or the last periods (0), never shooting.
+  for (int i : {1, 2}) {
+    CHECK((rows[i][8] == "2" || rows[i][8] == "0"));
+    CHECK((rows[i][9] == "2" || rows[i][9] == "0"));
+  }
   CHECK(std::stod(rows[1][2]) == Approx(1000 * 0.333 * 0.03 * 0.05));
   CHECK(std::stod(rows[2][2]) == Approx(1000 * 0.333 * 0.045 * 0.05));
   CHECK(rows[1][6] == "0");
