@@ -26,7 +26,7 @@ const char* kHelp =
     "sweep.csv goes to DIR/LABEL/. Plot with tools/plot_roll.py DIR/roll.png DIR/compare.csv.\n"
     "When the first scene has a seastate section, every scene is rolled in that sea\n"
     "instead (slosh seastate) and DIR/seastate_compare.csv gives each scene's roll std\n"
-    "and its RMS reduction against the first; DIR/LABEL/seastate.csv each.\n";
+    "and its RMS reduction against the first; DIR/LABEL/seastate.h5 and .csv each.\n";
 
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;

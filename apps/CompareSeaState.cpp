@@ -20,13 +20,24 @@ ExitCode compare_seastates(const Args& a, const std::vector<RollScene>& scenes, 
   const OutputFolder folder(dir, "compare");
   const InterruptGuard guard("compare");
   std::vector<SeaStateResult> results;
-  for (std::size_t i = 0; i < scenes.size(); ++i) results.push_back(run_seastate_reporting(scenes[i], s, labels[i]));
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    results.push_back(run_seastate_reporting(scenes[i], s, labels[i]));
+    for (const std::string& w : results.back().warnings)
+      std::fprintf(stderr, "slosh compare: warning: %s: %s\n", labels[i].c_str(), w.c_str());
+  }
 
+  // Every scene's seastate.h5 and seastate.csv under LABEL/, then seastate_compare.csv last.
   std::vector<std::string> files;
-  for (const auto& l : labels) files.push_back(l + "/seastate.csv");
+  for (const auto& l : labels) {
+    files.push_back(l + "/seastate.h5");
+    files.push_back(l + "/seastate.csv");
+  }
   files.push_back("seastate_compare.csv");
   ResultSet set(dir, "compare", files);
-  for (std::size_t i = 0; i < scenes.size(); ++i) write_seastate_csv(set.temp(files[i]), dir + "/" + files[i], results[i]);
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    write_seastate_h5(set.temp(files[2 * i]), scenes[i], results[i]);
+    write_seastate_csv(set.temp(files[2 * i + 1]), dir + "/" + files[2 * i + 1], results[i]);
+  }
   std::vector<SeaStateCompareRow> rows;
   for (std::size_t i = 0; i < scenes.size(); ++i) rows.push_back({static_cast<int>(i), &results[i], &results[0]});
   CsvTable cmp = csv_of(seastate_compare_table(), rows);

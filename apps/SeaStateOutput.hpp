@@ -28,7 +28,7 @@ namespace slosh::app {
 
 /// slosh compare of seastate scenes (the first scene has a seastate
 /// section): every scene in the first scene's sea (same spectrum, seeds and
-/// record), DIR/LABEL/seastate.csv each, and DIR/seastate_compare.csv with
+/// record), DIR/LABEL/seastate.h5 and .csv each, and DIR/seastate_compare.csv with
 /// the RMS reduction of each against the first.
 ExitCode compare_seastates(const Args& a, const std::vector<RollScene>& scenes, const std::vector<std::string>& labels);
 

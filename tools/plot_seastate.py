@@ -65,11 +65,12 @@ def main(argv):
     ax_w.plot(dataset(first, "/wave_spectrum/welch_omega"), dataset(first, "/wave_spectrum/welch_density"), "C1--",
               label="Welch estimate of the records")
     lo, hi = attribute(first, "band_low"), attribute(first, "band_high")
+    ax_r.set_ylim(0, 1.35 * ax_r.get_ylim()[1])
     for ax in (ax_r, ax_w):
-        ax.set_xlim(0.8 * lo, min(hi, 3.0 * lo))
+        ax.set_xlim(0.8 * lo, min(hi, 2.5 * lo))
         ax.set_xlabel("omega [rad/s]")
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=8)
+        ax.legend(fontsize=8, loc="upper left")
     ax_r.set_ylabel("roll spectrum [deg^2 s/rad]")
     ax_w.set_ylabel("wave spectrum [m^2 s/rad]")
     if title:

@@ -153,6 +153,7 @@ TEST_CASE("SeastateCompareReportsTheRmsReductionOfTheMultimodalAndShallowWaterTa
     const std::string t = read(d + "/out/" + std::string(l) + "/seastate.csv");
     CHECK(t.find("seed,roll_std_deg,roll_significant_deg,roll_max_deg,wave_std_m") != std::string::npos);
     CHECK(t.find("\nall,") != std::string::npos);
+    CHECK(std::ifstream(d + "/out/" + std::string(l) + "/seastate.h5").good());
   }
 }
 
