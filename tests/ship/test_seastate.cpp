@@ -176,3 +176,24 @@ TEST_CASE("SeastateCommandWritesTheCsvAndTheH5", "[ship][seastate][cli]") {
   CHECK(WEXITSTATUS(status) == 2);
   CHECK(read(d + "/err").find("--hs") != std::string::npos);
 }
+
+TEST_CASE("SeastateSectionRefusesBadKeysByName", "[ship][seastate][scene]") {
+  TankRegistry none;
+  none.emplace("none", no_tank_type());
+  const std::string ship = "ship: " + test::data("ships/reference_barge.yaml") + "\n";
+  auto load = [&](const std::string& sea) { return load_scene_string(ship + sea, "sea.yaml", none); };
+  // gamma belongs to the JONSWAP spectrum only: elsewhere it is an unknown key, not ignored.
+  CHECK_THROWS_WITH(load("seastate: {spectrum: ittc, hs: 0.01, tp: 1.0, gamma: 2, duration: 10}\n"),
+                    Catch::Contains("sea.yaml:2") && Catch::Contains("seastate.gamma"));
+  CHECK_THROWS_WITH(load("seastate: {hs: -0.01, tp: 1.0, duration: 10}\n"), Catch::Contains("seastate.hs"));
+  CHECK_THROWS_WITH(load("seastate: {hs: 0.01, duration: 10}\n"), Catch::Contains("seastate.tp"));
+  CHECK_THROWS_WITH(load("seastate: {hs: 0.01, tp: 1.0, duration: 10, spectrum: bretschneider}\n"),
+                    Catch::Contains("seastate.spectrum"));
+  CHECK_THROWS_WITH(load("seastate: {hs: 0.01, tp: 1.0, duration: 10, heading_deg: 45}\n"),
+                    Catch::Contains("seastate.heading_deg"));
+  const RollScene ok = load("seastate: {spectrum: pierson_moskowitz, hs: 0.01, tp: 1.0, duration: 10, seeds: 3}\n");
+  REQUIRE(ok.seastate);
+  CHECK(ok.seastate->spectrum == SpectrumKind::PiersonMoskowitz);
+  CHECK(ok.seastate->seeds == 3);
+  CHECK(ok.seastate->ramp_duration == Approx(10.0));
+}
