@@ -29,7 +29,7 @@ const char* kHelp =
     "sweep.csv goes to DIR/LABEL/. Plot with tools/plot_roll.py DIR/roll.png DIR/compare.csv.\n"
     "When the first scene has a seastate section, every scene is rolled in that sea\n"
     "instead (slosh seastate) and DIR/seastate_compare.csv gives each scene's roll std\n"
-    "and its RMS reduction against the first; DIR/LABEL/seastate.csv each.\n"
+    "and its RMS reduction against the first; DIR/LABEL/seastate.h5 and .csv each.\n"
     "--shard K/N runs only tasks j (scene s, frequency i: j = s x frequencies + i)\n"
     "with j mod N = K-1 and writes DIR/compare.shard alone, for `slosh merge`; under\n"
     "mpirun or srun the tasks run as an MPI task farm and rank 0 writes the files.\n";

@@ -153,6 +153,7 @@ TEST_CASE("SeastateCompareReportsTheRmsReductionOfTheMultimodalAndShallowWaterTa
     const std::string t = read(d + "/out/" + std::string(l) + "/seastate.csv");
     CHECK(t.find("seed,roll_std_deg,roll_significant_deg,roll_max_deg,wave_std_m") != std::string::npos);
     CHECK(t.find("\nall,") != std::string::npos);
+    CHECK(std::ifstream(d + "/out/" + std::string(l) + "/seastate.h5").good());
   }
 }
 
@@ -174,4 +175,25 @@ TEST_CASE("SeastateCommandWritesTheCsvAndTheH5", "[ship][seastate][cli]") {
   const int status = std::system(bad.c_str());
   CHECK(WEXITSTATUS(status) == 2);
   CHECK(read(d + "/err").find("--hs") != std::string::npos);
+}
+
+TEST_CASE("SeastateSectionRefusesBadKeysByName", "[ship][seastate][scene]") {
+  TankRegistry none;
+  none.emplace("none", no_tank_type());
+  const std::string ship = "ship: " + test::data("ships/reference_barge.yaml") + "\n";
+  auto load = [&](const std::string& sea) { return load_scene_string(ship + sea, "sea.yaml", none); };
+  // gamma belongs to the JONSWAP spectrum only: elsewhere it is an unknown key, not ignored.
+  CHECK_THROWS_WITH(load("seastate: {spectrum: ittc, hs: 0.01, tp: 1.0, gamma: 2, duration: 10}\n"),
+                    Catch::Contains("sea.yaml:2") && Catch::Contains("seastate.gamma"));
+  CHECK_THROWS_WITH(load("seastate: {hs: -0.01, tp: 1.0, duration: 10}\n"), Catch::Contains("seastate.hs"));
+  CHECK_THROWS_WITH(load("seastate: {hs: 0.01, duration: 10}\n"), Catch::Contains("seastate.tp"));
+  CHECK_THROWS_WITH(load("seastate: {hs: 0.01, tp: 1.0, duration: 10, spectrum: bretschneider}\n"),
+                    Catch::Contains("seastate.spectrum"));
+  CHECK_THROWS_WITH(load("seastate: {hs: 0.01, tp: 1.0, duration: 10, heading_deg: 45}\n"),
+                    Catch::Contains("seastate.heading_deg"));
+  const RollScene ok = load("seastate: {spectrum: pierson_moskowitz, hs: 0.01, tp: 1.0, duration: 10, seeds: 3}\n");
+  REQUIRE(ok.seastate);
+  CHECK(ok.seastate->spectrum == SpectrumKind::PiersonMoskowitz);
+  CHECK(ok.seastate->seeds == 3);
+  CHECK(ok.seastate->ramp_duration == Approx(10.0));
 }
