@@ -1,5 +1,6 @@
 #include "solver/SphScene.hpp"
 
+#include "shipdynamics/Sweep.hpp"
 #include "solver/DensityTreatment.hpp"
 #include "solver/Integrators.hpp"
 #include "solver/KernelQueries.hpp"
@@ -8,6 +9,7 @@
 #include "solver/Viscosity.hpp"
 #include "solver/Walls.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace slosh {
@@ -102,13 +104,23 @@ sph::SphTankSettings read_sph_tank_settings(SceneSection& tank, const ShipSite& 
 
 namespace {
 
-/// The registry's parameters: the tank's settings, validated.
-struct SphParams final : TankParams {
+/// The registry's parameters: the tank's settings, validated. Threaded: a
+/// sweep may give each tank fewer threads than `sph.threads` so that
+/// frequencies x threads fit the cores (Sweep.hpp choose_split); the results
+/// do not depend on the thread count, bit for bit (docs/sph.md "Performance
+/// and determinism").
+struct SphParams final : TankParams, ThreadedTankParams {
   sph::SphTankSettings settings;
   /// Linear first sloshing frequency sqrt(g k1 tanh(k1 d)), k1 = pi/B.
   double natural_frequency() const override {
     const double k1 = M_PI / settings.sph.breadth;
     return std::sqrt(settings.sph.g * k1 * std::tanh(k1 * settings.sph.depth));
+  }
+  int threads() const override { return settings.sph.threads; }
+  std::shared_ptr<const TankParams> with_threads(int n) const override {
+    auto p = std::make_shared<SphParams>(*this);
+    p->settings.sph.threads = std::max(1, n);
+    return p;
   }
 };
 

@@ -43,6 +43,7 @@ set(sph_tests
   sph/test_sph_state.cpp
   sph/test_sph_out_of_band.cpp
   sph/test_sph_mdbc.cpp
+  sph/test_sph_sweep_threads.cpp
 )
 
 set(shallow_water_tests
