@@ -17,12 +17,14 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #ifndef SLOSH_BUILD_FLAGS
 #define SLOSH_BUILD_FLAGS "unknown"
@@ -133,6 +135,30 @@ int main(int argc, char** argv) {
     std::printf("steps                      %ld\n", s.steps());
     std::printf("force evaluations          %.0f\n", evals);
     std::printf("neighbour searches         %lld\n", static_cast<long long>(s.neighbour_searches()));
+    {
+      // How the pair loop can scale: its bands (fixed by the particles' rows)
+      // and, for T threads, all the pairs over those of the largest thread's
+      // share of the bands (PairLoopScratch::thread_bands, shares by pairs):
+      // the pair loop's speed-up if every pair costs the same and nothing
+      // else waits.
+      const slosh::sph::PairLoopScratch& ps = s.pair_scratch();
+      const int bands = static_cast<int>(ps.band_begin.size()) - 1;
+      std::vector<std::size_t> pairs(bands + 1, 0);
+      for (int k = 0; k < bands; ++k) pairs[k + 1] = pairs[k] + ps.lists[k].fluid.size() + ps.lists[k].wall.size();
+      const double total = double(pairs[bands]);
+      std::printf("pair-loop bands            %d (pairs %.0f); predicted pair-loop speed-up on T threads:", bands,
+                  total);
+      for (int T : {1, 2, 3, 4, 6, 8, 12, 16, 24, 32}) {
+        double worst = 0;
+        for (int t = 0; t < T; ++t) {
+          int first = 0, last = 0;
+          slosh::sph::PairLoopScratch::thread_bands(pairs.data(), bands, t, T, first, last);
+          worst = std::max(worst, double(pairs[last] - pairs[first]));
+        }
+        std::printf(" %d: %.2f", T, worst > 0 ? total / worst : 0.0);
+      }
+      std::printf("\n");
+    }
     std::printf("wall time                  %.3f s\n", wall);
     std::printf("processor time (all thr.)  %.3f s (includes set-up)\n", cpu);
     std::printf("wall s per simulated s     %.3f\n", wall / duration);

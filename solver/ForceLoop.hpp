@@ -23,12 +23,18 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include <type_traits>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 // x86-64 with GCC or Clang: the pair loop comes in a second, AVX2 build too.
 #if defined(__x86_64__) && defined(__GNUC__)
 #define SLOSH_SPH_AVX2 1
+#include <immintrin.h>
 #endif
 
 namespace slosh::sph {
@@ -103,13 +109,28 @@ class ForceLoop final : public ForceModel {
     // order-free: the same result for any band split or thread count).
     Real band_sigma[kBlocks] = {};
     const Sweep c{src, cells, s, n, reuse, band_begin, ACC, AX, scratch.lists};
-    // One parallel region, each thread with a contiguous run of bands in both
-    // loops, so that a band's sums stay in one core's cache from the zeroing
-    // to the rates (the band split, not the thread count, fixes every sum).
-#pragma omp parallel num_threads(s.threads)
+    // The threads' shares, by the work of each band: its sources and, where
+    // the last evaluation had the same bands, its pairs then (the pairs
+    // vary tenfold between a band of ghosts and one of liquid).
+    const bool known = scratch.band_begin.size() == static_cast<std::size_t>(bands) + 1 && scratch.lists_n > 0;
+    std::size_t work[kBlocks + 1];
+    work[0] = 0;
+    for (int blk = 0; blk < bands; ++blk)
+      work[blk + 1] = work[blk] + (band_begin[blk + 1] - band_begin[blk]) +
+                      (known ? scratch.lists[blk].fluid.size() + scratch.lists[blk].wall.size() : 0);
+    scratch.band_begin.assign(band_begin, band_begin + bands + 1);
+    // One parallel region, each thread with the same contiguous run of bands
+    // in both loops (about n / threads sources, PairLoopScratch::thread_bands),
+    // so that a band's sums stay in one core's cache from the zeroing to the
+    // rates (the band split, not the thread count, fixes every sum).
+    const int threads = std::max(1, std::min(s.threads, bands));
+#pragma omp parallel num_threads(threads)
     {
-#pragma omp for schedule(static)
-      for (int blk = 0; blk < bands; ++blk) {
+      int first = 0, last = bands;
+#ifdef _OPENMP
+      PairLoopScratch::thread_bands(work, bands, omp_get_thread_num(), omp_get_num_threads(), first, last);
+#endif
+      for (int blk = first; blk < last; ++blk) {
         acc.zero(band_begin[blk], band_begin[blk + 1]);
         acc.zero(n + band_begin[blk + 1], n + halo_end[blk]);
 #ifdef SLOSH_SPH_AVX2
@@ -118,9 +139,9 @@ class ForceLoop final : public ForceModel {
         band_sigma[blk] = sweep_band(c, blk);
 #endif
       }
-      // (barrier: every halo is complete)
-#pragma omp for schedule(static)
-      for (int blk = 0; blk < bands; ++blk) {
+#pragma omp barrier
+      // (every halo is complete)
+      for (int blk = first; blk < last; ++blk) {
         // The halo from the band below into this band's first rows (fixed
         // order: own sums, then halo), then this band's rates.
         if (blk > 0)
@@ -155,16 +176,14 @@ class ForceLoop final : public ForceModel {
   // with their partners above them. Returns the band's largest sigma (Courant).
   // Its own function, rather than the body of the parallel loop, so that it
   // can be compiled twice: for the baseline instruction set, and for AVX2.
+  template <bool kAvx2>
   __attribute__((always_inline)) inline Real sweep_band_impl(const Sweep& c, int blk) const {
     const SourceParticles& src = c.src;
-    const CellList& cells = c.cells;
-    const PairSettings& s = c.s;
     const std::size_t n = c.n;
-    const bool reuse = c.reuse;
     const std::size_t* band_begin = c.band_begin;
     PairSums* const ACC = c.acc;
     Vec2* const AX = c.ax;
-    const Real supp2 = kernel_.support() * kernel_.support();
+    const PairSettings& s = c.s;
     const Real inv_wdx = 1.0 / kernel_.W(s.dx);
     const Real eta2 = 0.01 * s.h * s.h;
     const Real diff_k = 2.0 * s.delta * s.h * s.sound_speed;
@@ -186,203 +205,255 @@ class ForceLoop final : public ForceModel {
     const SourceKind* KIND = src.kind.data();
     const std::size_t a0 = band_begin[blk], a1 = band_begin[blk + 1];
     PartnerLists& L = c.lists[blk];
-    if (!reuse) L.clear(a1 - a0);
+    if (!c.reuse) search_band<kAvx2>(c, blk);
     Real sig = 0;
-    // Partners b > a within the support: fluid partners of a fluid particle
-    // (`fluid_list`), and the mixed fluid-wall pairs (`wall_list`); wall-wall
-    // pairs do nothing and are dropped. Two lists so that the fluid-fluid
-    // pass, nearly all the work, has no branch on the particle kinds.
-    std::uint32_t fluid_list[kChunk], wall_list[kChunk];
-    // Per-pair results of the fluid-fluid pass, for the partner's scatter.
-    alignas(16) Real pay[kChunk], paz[kChunk], pdrho[kChunk], psig[kChunk], pxy[kChunk], pxz[kChunk];
+    // The partner's slot: its own band, or the halo.
+    auto slot = [&](std::size_t b) { return b < a1 ? b : b + n; };
+
+    // Fluid-fluid pairs, nearly all the work: the band's pairs in chunks of
+    // up to kChunk (whole particles, a particle with more partners split),
+    // each chunk's pair terms computed in one loop over its pairs without
+    // branches or stores to shared memory, which the compiler vectorises
+    // (long runs: no per-particle loop start, remainder or reduction), then
+    // scattered, particle by particle, to the partners (scalar) and summed
+    // for the particle. The chunks follow from the kept lists alone, so a
+    // search and a reuse of its lists give the same sums bit for bit. Every
+    // fluid particle has the same mass (SourceParticles::append_fluid):
+    // m_a = m_b, and a's terms are minus b's where they differ only by it.
+    const std::uint32_t* FL = L.fluid.data();
+    const std::uint32_t* FB = L.fluid_begin.data();
+    const std::size_t pairs = FB[a1 - a0];
+    const Real m = pairs ? M[FL[0]] : 0.0;
+    // a's values per pair of the chunk (filled particle by particle), and the pair results.
+    constexpr int kRoom = kChunk + 4;
+    alignas(32) Real qy[kRoom], qz[kRoom], qvy[kRoom], qvz[kRoom], qrho[kRoom], qirho[kRoom], qpor[kRoom], qten[kRoom];
+    alignas(32) Real pay[kChunk], paz[kChunk], pdrho[kChunk], odrho[kChunk], psig[kChunk], pxy[kChunk], pxz[kChunk];
+    struct Piece {
+      std::uint32_t la, k0, k1;  // particle a0 + la owns the chunk's pairs [k0, k1)
+    };
+    Piece piece[kChunk];
+    // with_w: std::true_type where XSPH or the tensile correction need W
+    // (scene options), so that the common case computes no W at all.
+    auto fluid_terms = [&](auto with_w, const std::uint32_t* list, int count) __attribute__((always_inline)) {
+      constexpr bool kW = decltype(with_w)::value;
+      for (int k = 0; k < count; ++k) {
+        const std::size_t b = list[k];
+        const Real dy = qy[k] - Y[b], dz = qz[k] - Z[b];
+        const Real r2 = dy * dy + dz * dz;
+        const Real r = std::sqrt(r2);
+        const Real F = kernel_.F(r);
+        const Real dvy = qvy[k] - VY[b], dvz = qvz[k] - VZ[b];
+        const Real vr = dvy * dy + dvz * dz;
+        const Real rhoa = qrho[k], rhob = RHO[b], pa = qpor[k], pb = POR[b];
+        const Real inv_r2e = 1.0 / (r2 + eta2);
+        const Real cont = m * vr * F;  // continuity: drho_a += m_b v_ab.r_ab F, drho_b likewise
+        psig[k] = std::abs(vr) * inv_r2e;
+        Real pterm = pa + pb + visc_.Pi(vr, inv_r2e, rhoa, rhob);
+        Real w = 0;
+        if constexpr (kW) {
+          w = kernel_.W(r);
+          pterm += tensile_pair_term(tw, qten[k], TEN[b], pa, pb, w * inv_wdx);  // 0 when off
+        }
+        const Real cm = m * pterm * F;
+        // Density diffusion (zero when off: diff_k = 0 adds exact zeros, no branch).
+        const Real rhoT = (rhoa - rhob) - (hgy * dy + hgz * dz);
+        const Real d = m * diff_k * rhoT * r2 * F * inv_r2e;
+        odrho[k] = cont + d * IRHO[b];
+        pdrho[k] = cont - d * qirho[k];
+        pay[k] = cm * dy;  // b's; a's is minus it
+        paz[k] = cm * dz;
+        if constexpr (kW) {
+          const Real cx = m * xsph_k * w / (rhoa + rhob);  // xsph_k = 0 when XSPH is off
+          pxy[k] = cx * dvy;
+          pxz[k] = cx * dvz;
+        }
+      }
+    };
+    for (std::size_t k = 0, la = 0; k < pairs;) {
+      // The chunk: pairs [k, k + count) of the band's list.
+      const std::uint32_t* list = FL + k;
+      int count = 0, pieces = 0;
+      while (count < kChunk && k < pairs) {
+        while (FB[la + 1] <= k) ++la;
+        const std::size_t stop = std::min<std::size_t>(FB[la + 1], k + static_cast<std::size_t>(kChunk - count));
+        const int len = static_cast<int>(stop - k);
+        const std::size_t a = a0 + la;
+        const Real ya = Y[a], za = Z[a], vya = VY[a], vza = VZ[a], rhoa = RHO[a], irhoa = IRHO[a], pa = POR[a],
+                   ta = TEN[a];
+        // In whole groups of 4 (one vector store each; the arrays have room
+        // past kChunk, and the next piece overwrites the excess).
+        for (int j = count; j < count + len; j += 4)
+          for (int u = j; u < j + 4; ++u) {
+            qy[u] = ya, qz[u] = za, qvy[u] = vya, qvz[u] = vza;
+            qrho[u] = rhoa, qirho[u] = irhoa, qpor[u] = pa, qten[u] = ta;
+          }
+        piece[pieces++] = {static_cast<std::uint32_t>(la), static_cast<std::uint32_t>(count),
+                           static_cast<std::uint32_t>(count + len)};
+        count += len;
+        k = stop;
+      }
+      if (need_w)
+        fluid_terms(std::true_type{}, list, count);
+      else
+        fluid_terms(std::false_type{}, list, count);
+      // with_xsph: std::true_type where XSPH is on (its sums in the same pass).
+      auto scatter = [&](auto with_xsph) __attribute__((always_inline)) {
+        constexpr bool kX = decltype(with_xsph)::value;
+        for (int q = 0; q < pieces; ++q) {
+          const Piece& pc = piece[q];
+          Real ay = 0, az = 0, drho = 0, xy = 0, xz = 0;
+          for (std::uint32_t j = pc.k0; j < pc.k1; ++j) {
+            const std::size_t to = slot(list[j]);
+            PairSums& t = ACC[to];
+            t.ay += pay[j];
+            t.az += paz[j];
+            t.drho += pdrho[j];
+            ay -= pay[j];
+            az -= paz[j];
+            drho += odrho[j];
+            // Scalar: with NaNs kept (no -ffinite-math-only) a max does not vectorise.
+            sig = psig[j] > sig ? psig[j] : sig;
+            if constexpr (kX) {
+              AX[to].y += pxy[j];
+              AX[to].z += pxz[j];
+              xy -= pxy[j];
+              xz -= pxz[j];
+            }
+          }
+          PairSums& own = ACC[a0 + pc.la];
+          own.ay += ay;
+          own.az += az;
+          own.drho += drho;
+          if constexpr (kX) {
+            AX[a0 + pc.la].y += xy;
+            AX[a0 + pc.la].z += xz;
+          }
+        }
+      };
+      if (xsph)
+        scatter(std::true_type{});
+      else
+        scatter(std::false_type{});
+    }
+
+    // Fluid with a ghost or a boundary particle (either may be a): pressure
+    // and continuity for the fluid particle; a boundary particle integrates
+    // its density. No viscosity (free-slip walls), no diffusion, no XSPH.
+    // Scalar, particle by particle (a tenth of the pairs or fewer).
+    const std::uint32_t* WL = L.wall.data();
+    const std::uint32_t* WB = L.wall_begin.data();
     for (std::size_t a = a0; a < a1; ++a) {
+      const std::size_t la = a - a0;
+      if (WB[la + 1] == WB[la]) continue;
       const SourceKind ka = KIND[a];
       const bool fa = ka == SourceKind::Fluid;
       const Real ya = Y[a], za = Z[a], vya = VY[a], vza = VZ[a];
-      const Real rhoa = RHO[a], pa = POR[a], ta = TEN[a], ma = M[a], irhoa = IRHO[a];
-      int cy0, cy1, cz0, cz1;
-      cells.stencil(ya, za, cy0, cy1, cz0, cz1);
-      Real ay = 0, az = 0, drho = 0, xy = 0, xz = 0;
-      int nf = 0, nw = 0;
-      // The partner's slot: its own band, or the halo.
-      auto slot = [&](std::size_t b) { return b < a1 ? b : b + n; };
-      const std::size_t la = a - a0;  // a's entry in the band's partner lists
-
-      // Fluid-fluid pairs. First the pair terms into local arrays, in a loop
-      // without branches or stores to shared memory, which the compiler
-      // vectorises (2 pairs per SSE2 square root and division); then the
-      // scatter to the partners, scalar.
-      // with_w: std::true_type where XSPH or the tensile correction need W
-      // (scene options), so that the common case computes no W at all.
-      auto fluid_pairs = [&](auto with_w, const std::uint32_t* list, int count) __attribute__((always_inline)) {
-        constexpr bool kW = decltype(with_w)::value;
-        Real s_ay = 0, s_az = 0, s_drho = 0, s_xy = 0, s_xz = 0;
-        for (int k = 0; k < count; ++k) {
-          const std::size_t b = list[k];
-          const Real dy = ya - Y[b], dz = za - Z[b];
-          const Real r2 = dy * dy + dz * dz;
-          const Real r = std::sqrt(r2);
-          const Real F = kernel_.F(r);
-          const Real dvy = vya - VY[b], dvz = vza - VZ[b];
-          const Real vr = dvy * dy + dvz * dz;
-          const Real mb = M[b], rhob = RHO[b];
-          const Real inv_r2e = 1.0 / (r2 + eta2);
-          const Real cont = vr * F;  // continuity: drho_a += m_b cont, drho_b += m_a cont
-          const Real sg = std::abs(vr) * inv_r2e;
-          Real pterm = pa + POR[b] + visc_.Pi(vr, inv_r2e, rhoa, rhob);
-          Real w = 0;
-          if constexpr (kW) {
-            w = kernel_.W(r);
-            pterm += tensile_pair_term(tw, ta, TEN[b], pa, POR[b], w * inv_wdx);  // 0 when off
-          }
-          const Real c = pterm * F;
-          // Density diffusion (zero when off: diff_k = 0 adds exact zeros, no branch).
-          const Real rhoT = (rhoa - rhob) - (hgy * dy + hgz * dz);
-          const Real d = diff_k * rhoT * r2 * F * inv_r2e;
-          s_drho += mb * cont + d * mb * IRHO[b];
-          s_ay -= mb * c * dy;
-          s_az -= mb * c * dz;
-          psig[k] = sg;
-          pdrho[k] = ma * cont - d * ma * irhoa;
-          pay[k] = ma * c * dy;
-          paz[k] = ma * c * dz;
-          if constexpr (kW) {
-            const Real cx = xsph_k * w / (rhoa + rhob);  // xsph_k = 0 when XSPH is off
-            s_xy -= cx * mb * dvy;
-            s_xz -= cx * mb * dvz;
-            pxy[k] = cx * ma * dvy;
-            pxz[k] = cx * ma * dvz;
-          }
+      const Real pa = POR[a], ta = TEN[a], ma = M[a];
+      Real ay = 0, az = 0, drho = 0;
+      for (std::uint32_t k = WB[la]; k < WB[la + 1]; ++k) {
+        const std::size_t b = WL[k];
+        const SourceKind kb = KIND[b];
+        const Real dy = ya - Y[b], dz = za - Z[b];
+        const Real r2 = dy * dy + dz * dz;
+        const Real r = std::sqrt(r2);
+        const Real F = kernel_.F(r);
+        const Real dvy = vya - VY[b], dvz = vza - VZ[b];
+        const Real vr = dvy * dy + dvz * dz;
+        const Real mb = M[b];
+        const Real cont = vr * F;
+        const Real sg = std::abs(vr) / (r2 + eta2);
+        sig = sg > sig ? sg : sig;
+        const bool boundary_partner = (fa ? kb : ka) == SourceKind::Boundary;
+        Real pterm = pa + POR[b];
+        if (tensile) pterm += tensile_pair_term(tw, ta, TEN[b], pa, POR[b], kernel_.W(r) * inv_wdx);
+        const Real cc = pterm * F;
+        PairSums& t = ACC[slot(b)];
+        if (fa) {
+          drho += mb * cont;
+          ay -= mb * cc * dy;
+          az -= mb * cc * dz;
+          if (boundary_partner) t.drho += ma * cont;
+        } else {
+          t.drho += ma * cont;
+          t.ay += ma * cc * dy;
+          t.az += ma * cc * dz;
+          if (boundary_partner) drho += mb * cont;
         }
-        for (int k = 0; k < count; ++k) {
-          PairSums& t = ACC[slot(list[k])];
-          t.ay += pay[k];
-          t.az += paz[k];
-          t.drho += pdrho[k];
-          // Scalar: with NaNs kept (no -ffinite-math-only) a max does not vectorise.
-          sig = psig[k] > sig ? psig[k] : sig;
-        }
-        if (xsph)
-          for (int k = 0; k < count; ++k) {
-            Vec2& t = AX[slot(list[k])];
-            t.y += pxy[k];
-            t.z += pxz[k];
-          }
-        ay += s_ay;
-        az += s_az;
-        drho += s_drho;
-        xy += s_xy;
-        xz += s_xz;
-      };
-      auto fluid_run = [&](const std::uint32_t* list, int count) __attribute__((always_inline)) {
-        if (need_w)
-          fluid_pairs(std::true_type{}, list, count);
-        else
-          fluid_pairs(std::false_type{}, list, count);
-      };
-
-      // Fluid with a ghost or a boundary particle (either may be a): pressure
-      // and continuity for the fluid particle; a boundary particle integrates
-      // its density. No viscosity (free-slip walls), no diffusion, no XSPH.
-      auto wall_run = [&](const std::uint32_t* list, int count) __attribute__((always_inline)) {
-        for (int k = 0; k < count; ++k) {
-          const std::size_t b = list[k];
-          const SourceKind kb = KIND[b];
-          const Real dy = ya - Y[b], dz = za - Z[b];
-          const Real r2 = dy * dy + dz * dz;
-          const Real r = std::sqrt(r2);
-          const Real F = kernel_.F(r);
-          const Real dvy = vya - VY[b], dvz = vza - VZ[b];
-          const Real vr = dvy * dy + dvz * dz;
-          const Real mb = M[b];
-          const Real cont = vr * F;
-          const Real sg = std::abs(vr) / (r2 + eta2);
-          sig = sg > sig ? sg : sig;
-          const bool boundary_partner = (fa ? kb : ka) == SourceKind::Boundary;
-          Real pterm = pa + POR[b];
-          if (tensile) pterm += tensile_pair_term(tw, ta, TEN[b], pa, POR[b], kernel_.W(r) * inv_wdx);
-          const Real c = pterm * F;
-          PairSums& t = ACC[slot(b)];
-          if (fa) {
-            drho += mb * cont;
-            ay -= mb * c * dy;
-            az -= mb * c * dz;
-            if (boundary_partner) t.drho += ma * cont;
-          } else {
-            t.drho += ma * cont;
-            t.ay += ma * c * dy;
-            t.az += ma * c * dz;
-            if (boundary_partner) drho += mb * cont;
-          }
-        }
-      };
-      // While searching: evaluate the partners found, and keep them.
-      auto fluid_flush = [&]() __attribute__((always_inline)) {
-        fluid_run(fluid_list, nf);
-        L.fluid.insert(L.fluid.end(), fluid_list, fluid_list + nf);
-        nf = 0;
-      };
-      auto wall_pairs = [&]() __attribute__((always_inline)) {
-        wall_run(wall_list, nw);
-        L.wall.insert(L.wall.end(), wall_list, wall_list + nw);
-        nw = 0;
-      };
-
-      if (reuse) {
-        // The kept lists, in pieces of at most kChunk (those of the search
-        // unless a particle had more than kChunk partners of one kind).
-        const std::uint32_t* fl = L.fluid.data() + L.fluid_begin[la];
-        const int cf = static_cast<int>(L.fluid_begin[la + 1] - L.fluid_begin[la]);
-        for (int k = 0; k < cf; k += kChunk) fluid_run(fl + k, std::min(kChunk, cf - k));
-        const std::uint32_t* wl = L.wall.data() + L.wall_begin[la];
-        const int cw = static_cast<int>(L.wall_begin[la + 1] - L.wall_begin[la]);
-        for (int k = 0; k < cw; k += kChunk) wall_run(wl + k, std::min(kChunk, cw - k));
-      } else {
-        L.fluid_begin[la] = static_cast<std::uint32_t>(L.fluid.size());
-        L.wall_begin[la] = static_cast<std::uint32_t>(L.wall.size());
-        // Collect the partners b > a within the support, in cell order (rows
-        // below the particle's own hold only b < a), a row at a time in pieces
-        // that fit the lists.
-        for (int row = std::max(cz0, cells.cell_z(za)); row <= cz1; ++row) {
-          std::size_t b = std::max(cells.row_begin(cy0, row), a + 1);
-          const std::size_t e = cells.row_end(cy1, row);
-          while (b < e) {
-            const std::size_t room = static_cast<std::size_t>(kChunk - std::max(nf, nw));
-            if (room == 0) {
-              fluid_flush();
-              wall_pairs();
-              continue;
-            }
-            const std::size_t stop = std::min(e, b + room);
-            if (fa)
-              collect_for_fluid(Y, Z, KIND, b, stop, ya, za, supp2, fluid_list, nf, wall_list, nw);
-            else
-              collect_for_wall(Y, Z, KIND, b, stop, ya, za, supp2, wall_list, nw);
-            b = stop;
-          }
-        }
-        fluid_flush();
-        wall_pairs();
       }
       ACC[a].ay += ay;
       ACC[a].az += az;
       ACC[a].drho += drho;
-      if (xsph) AX[a].y += xy, AX[a].z += xz;
-    }
-    if (!reuse) {
-      L.fluid_begin[a1 - a0] = static_cast<std::uint32_t>(L.fluid.size());
-      L.wall_begin[a1 - a0] = static_cast<std::uint32_t>(L.wall.size());
     }
     return sig;
   }
-  Real sweep_band(const Sweep& c, int blk) const { return sweep_band_impl(c, blk); }
+
+  // The neighbour search of one band: for each source a of the band, its
+  // partners b > a within the support, in cell order: fluid partners of a
+  // fluid particle to L.fluid, the mixed fluid-wall pairs to L.wall
+  // (wall-wall pairs do nothing and are dropped). Two lists so that the
+  // fluid-fluid pass has no branch on the particle kinds.
+  template <bool kAvx2>
+  __attribute__((always_inline)) inline void search_band(const Sweep& c, int blk) const {
+    const SourceParticles& src = c.src;
+    const CellList& cells = c.cells;
+    const Real supp2 = kernel_.support() * kernel_.support();
+    const Real* Y = src.y.data();
+    const Real* Z = src.z.data();
+    const SourceKind* KIND = src.kind.data();
+    const std::size_t a0 = c.band_begin[blk], a1 = c.band_begin[blk + 1];
+    PartnerLists& L = c.lists[blk];
+    L.clear(a1 - a0);
+    std::uint32_t fluid_list[kChunk], wall_list[kChunk];
+    for (std::size_t a = a0; a < a1; ++a) {
+      const bool fa = KIND[a] == SourceKind::Fluid;
+      const Real ya = Y[a], za = Z[a];
+      int cy0, cy1, cz0, cz1;
+      cells.stencil(ya, za, cy0, cy1, cz0, cz1);
+      int nf = 0, nw = 0;
+      auto keep = [&]() __attribute__((always_inline)) {
+        L.fluid.insert(L.fluid.end(), fluid_list, fluid_list + nf);
+        L.wall.insert(L.wall.end(), wall_list, wall_list + nw);
+        nf = nw = 0;
+      };
+      L.fluid_begin[a - a0] = static_cast<std::uint32_t>(L.fluid.size());
+      L.wall_begin[a - a0] = static_cast<std::uint32_t>(L.wall.size());
+      // Rows below the particle's own hold only b < a; a row at a time, in
+      // pieces that fit the lists.
+      for (int row = std::max(cz0, cells.cell_z(za)); row <= cz1; ++row) {
+        std::size_t b = std::max(cells.row_begin(cy0, row), a + 1);
+        const std::size_t e = cells.row_end(cy1, row);
+        while (b < e) {
+          const std::size_t room = static_cast<std::size_t>(kChunk - std::max(nf, nw));
+          if (room == 0) {
+            keep();
+            continue;
+          }
+          const std::size_t stop = std::min(e, b + room);
+          if (fa) {
+#ifdef SLOSH_SPH_AVX2
+            if constexpr (kAvx2)
+              collect_for_fluid_avx2(Y, Z, KIND, b, stop, ya, za, supp2, fluid_list, nf, wall_list, nw);
+            else
+#endif
+              collect_for_fluid(Y, Z, KIND, b, stop, ya, za, supp2, fluid_list, nf, wall_list, nw);
+          } else
+            collect_for_wall(Y, Z, KIND, b, stop, ya, za, supp2, wall_list, nw);
+          b = stop;
+        }
+      }
+      keep();
+    }
+    L.fluid_begin[a1 - a0] = static_cast<std::uint32_t>(L.fluid.size());
+    L.wall_begin[a1 - a0] = static_cast<std::uint32_t>(L.wall.size());
+  }
+  Real sweep_band(const Sweep& c, int blk) const { return sweep_band_impl<false>(c, blk); }
 #ifdef SLOSH_SPH_AVX2
   // The same band compiled for AVX2 and FMA (four pairs per instruction,
   // hardware gathers), run where the processor has them (checked once, in the
   // constructor): the build stays portable to any x86-64. Its sums differ
   // from the baseline's in the last bits (other lane split, fused multiply-adds).
   __attribute__((target("avx2,fma"))) Real sweep_band_avx2(const Sweep& c, int blk) const {
-    return sweep_band_impl(c, blk);
+    return sweep_band_impl<true>(c, blk);
   }
 #endif
 
@@ -408,6 +479,54 @@ class ForceLoop final : public ForceModel {
     }
     nf_out = nf, nw_out = nw;
   }
+#ifdef SLOSH_SPH_AVX2
+  // collect_for_fluid with AVX2, four candidates at a time: the distance test
+  // and the kinds give two 4-bit masks, and a byte shuffle per mask packs the
+  // chosen candidates' indices to the front of the lists (a 16-byte store,
+  // of which the count advances past the chosen ones only). The same
+  // partners in the same order as the scalar loop.
+  __attribute__((target("avx2,fma"))) static void collect_for_fluid_avx2(
+      const Real* __restrict Y, const Real* __restrict Z, const SourceKind* KIND, std::size_t b, std::size_t e,
+      Real ya, Real za, Real supp2, std::uint32_t* __restrict fl, int& nf_out, std::uint32_t* __restrict wl,
+      int& nw_out) {
+    static const CompressTable table;
+    int nf = nf_out, nw = nw_out;
+    const __m256d vya = _mm256_set1_pd(ya), vza = _mm256_set1_pd(za), vs = _mm256_set1_pd(supp2);
+    const __m128i lanes = _mm_setr_epi32(0, 1, 2, 3), zero = _mm_setzero_si128();
+    for (; b + 4 <= e; b += 4) {
+      const __m256d dy = _mm256_sub_pd(vya, _mm256_loadu_pd(Y + b));
+      const __m256d dz = _mm256_sub_pd(vza, _mm256_loadu_pd(Z + b));
+      const __m256d d2 = _mm256_fmadd_pd(dz, dz, _mm256_mul_pd(dy, dy));
+      const int near = _mm256_movemask_pd(_mm256_cmp_pd(d2, vs, _CMP_LT_OQ));
+      std::int32_t k4;
+      std::memcpy(&k4, KIND + b, 4);
+      const int fluid = _mm_movemask_epi8(_mm_cmpeq_epi8(_mm_cvtsi32_si128(k4), zero)) & 0xf;
+      const int mf = near & fluid, mw = near & ~fluid & 0xf;
+      const __m128i idx = _mm_add_epi32(_mm_set1_epi32(static_cast<int>(b)), lanes);
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(fl + nf), _mm_shuffle_epi8(idx, table.mask[mf]));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(wl + nw), _mm_shuffle_epi8(idx, table.mask[mw]));
+      nf += __builtin_popcount(static_cast<unsigned>(mf));
+      nw += __builtin_popcount(static_cast<unsigned>(mw));
+    }
+    nf_out = nf, nw_out = nw;
+    collect_for_fluid(Y, Z, KIND, b, e, ya, za, supp2, fl, nf_out, wl, nw_out);  // the last 0-3
+  }
+  // For each 4-bit mask, the byte shuffle that moves the chosen 32-bit lanes to the front.
+  struct CompressTable {
+    __m128i mask[16];
+    CompressTable() {
+      for (int m = 0; m < 16; ++m) {
+        alignas(16) std::uint8_t bytes[16];
+        int out = 0;
+        for (int lane = 0; lane < 4; ++lane)
+          if (m >> lane & 1)
+            for (int k = 0; k < 4; ++k) bytes[out++] = static_cast<std::uint8_t>(4 * lane + k);
+        while (out < 16) bytes[out++] = 0x80;  // zero (never counted)
+        std::memcpy(&mask[m], bytes, 16);
+      }
+    }
+  };
+#endif
   // A wall particle: only its fluid partners, to wl (wall-wall pairs do nothing).
   static void collect_for_wall(const Real* __restrict Y, const Real* __restrict Z, const SourceKind* KIND,
                                std::size_t b, std::size_t e, Real ya, Real za, Real supp2,
@@ -421,7 +540,7 @@ class ForceLoop final : public ForceModel {
     nw_out = nw;
   }
 
-  static constexpr int kChunk = 256;
+  static constexpr int kChunk = 128;  // pairs per vectorised chunk (its arrays stay in L1)
   static bool cpu_has_avx2() {
 #ifdef SLOSH_SPH_AVX2
     // SLOSH_SPH_BASELINE=1 forces the baseline build (to compare results

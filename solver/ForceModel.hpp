@@ -46,7 +46,30 @@ struct BoundaryRates {
 /// the next so that nothing is allocated per evaluation and the partner
 /// lists of an unmoved state can be reused.
 struct PairLoopScratch {
-  static constexpr int kBlocks = 4;  ///< bands of the pair loop; fixed: the sums must not depend on the thread count
+  /// Most bands of the pair loop. The bands are set by the particles' rows
+  /// alone (each at least the stencil's reach high, of about equal particle
+  /// counts, ForceLoop.hpp), never by the thread count, so the sums do not
+  /// depend on it; fine enough for 16 and more threads on a tank of a few
+  /// thousand particles.
+  static constexpr int kBlocks = 64;
+
+  /// The threads' share of the bands: thread t of T sweeps bands
+  /// [first, last), contiguous runs of about 1/T of the work each, where
+  /// band k's work is cumulative[k + 1] - cumulative[k] (a band goes to the
+  /// thread whose share holds its middle). Only which thread sums a band
+  /// depends on T, never a sum.
+  static void thread_bands(const std::size_t* cumulative, int bands, int t, int T, int& first, int& last) {
+    const std::size_t total = cumulative[bands];
+    auto owner = [&](int blk) {
+      const std::size_t mid2 = cumulative[blk] + cumulative[blk + 1];  // twice the middle
+      return total == 0 ? 0
+                        : static_cast<int>(std::min<std::size_t>(T - 1, mid2 * static_cast<std::size_t>(T) / (2 * total)));
+    };
+    first = 0;
+    while (first < bands && owner(first) < t) ++first;
+    last = first;
+    while (last < bands && owner(last) == t) ++last;
+  }
 
   // Sums of one particle in the symmetric pair loop, interleaved so that the
   // update of a partner touches one cache line, not one per field.
@@ -83,6 +106,9 @@ struct PairLoopScratch {
   Accumulator acc;  ///< [0, n): own sums (a band writes its own rows), [n, 2n): halos
   PartnerLists lists[kBlocks];
   std::size_t lists_n = 0;  ///< the source count the lists were made for (0: none)
+  /// The bands of the last evaluation: band k holds the sorted sources
+  /// [band_begin[k], band_begin[k + 1]) (for benchmarks: how the loop can scale).
+  std::vector<std::size_t> band_begin;
 };
 
 class ForceModel {

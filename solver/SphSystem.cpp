@@ -192,7 +192,10 @@ Real SphSystem::stable_dt() const {
   const ParticleRates& rates = state_.last.rates;
   const Real sig = rates.sigma_max;
   Real v2 = 0, a2 = 0;
-  for (std::size_t i = 0; i < fluid.size(); ++i) {
+  const long n = static_cast<long>(fluid.size());
+  // A max is exact and order-free: the same for any thread count.
+#pragma omp parallel for schedule(static) num_threads(pair_.threads) reduction(max : v2, a2)
+  for (long i = 0; i < n; ++i) {
     v2 = std::max(v2, fluid.vy[i] * fluid.vy[i] + fluid.vz[i] * fluid.vz[i]);
     a2 = std::max(a2, rates.ay[i] * rates.ay[i] + rates.az[i] * rates.az[i]);
   }
@@ -283,17 +286,21 @@ Real SphSystem::surface_height_at(Real y) const {
 void SphSystem::check_state() const {
   const ParticleArrays& fluid = state_.fluid;
   const Real rho0 = eos_.rho0();
-  for (std::size_t i = 0; i < fluid.size(); ++i) {
-    const char* what = nullptr;
+  auto problem = [&](std::size_t i) -> const char* {
     if (!std::isfinite(fluid.y[i]) || !std::isfinite(fluid.z[i]) || !std::isfinite(fluid.vy[i]) ||
         !std::isfinite(fluid.vz[i]) || !std::isfinite(fluid.rho[i]))
-      what = "a non-finite position, velocity or density";
-    else if (!geo_.inside(fluid.y[i], fluid.z[i]))
-      what = "a position outside the tank";
-    else if (std::abs(fluid.rho[i] / rho0 - 1.0) > set_.density_band)
-      what = "a density outside the allowed band";
-    if (what) throw TankModelError(describe(i, what));
-  }
+      return "a non-finite position, velocity or density";
+    if (!geo_.inside(fluid.y[i], fluid.z[i])) return "a position outside the tank";
+    if (std::abs(fluid.rho[i] / rho0 - 1.0) > set_.density_band) return "a density outside the allowed band";
+    return nullptr;
+  };
+  // The first particle with a problem (a min: the same for any thread count).
+  const long n = static_cast<long>(fluid.size());
+  long first = n;
+#pragma omp parallel for schedule(static) num_threads(pair_.threads) reduction(min : first)
+  for (long i = 0; i < n; ++i)
+    if (i < first && problem(static_cast<std::size_t>(i))) first = i;
+  if (first < n) throw TankModelError(describe(static_cast<std::size_t>(first), problem(static_cast<std::size_t>(first))));
 }
 
 std::string SphSystem::describe(std::size_t i, const char* what) const {
@@ -325,6 +332,12 @@ void SphSystem::treat_out_of_band() {
     state_.period_start += period_;
     state_.period_count = 0;
   }
+  // Most steps have no particle out of the band: look first (in parallel), treat in order only if one is.
+  const long nf = static_cast<long>(fluid.size());
+  int any = 0;
+#pragma omp parallel for schedule(static) num_threads(pair_.threads) reduction(| : any)
+  for (long i = 0; i < nf; ++i) any |= std::abs(fluid.rho[i] / rho0 - 1.0) > band;  // false for a NaN
+  if (!any) return;
   const long limit = policy.limit(fluid.size());
   std::vector<char> drop;
   bool repaired = false;

@@ -128,6 +128,8 @@ class SphSystem {
   const Integrator& integrator() const { return *integrator_; }
   const Walls& walls() const { return *walls_; }
   const DensityTreatment& density_treatment() const { return *density_; }
+  /// The pair loop's bands and partner lists of the last evaluation (benchmarks, tests).
+  const PairLoopScratch& pair_scratch() const { return scratch_.pair; }
 
   /// Starts from the current state at motion m (the time and the frame jump to m).
   void start_at(const RollMotion& m);

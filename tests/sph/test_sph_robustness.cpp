@@ -53,27 +53,36 @@ TEST_CASE("SPH particles never leave the tank in violent resonant sloshing with 
   CHECK(v_max > std::sqrt(9.81 * 0.06));
 }
 
-TEST_CASE("SPH results are bitwise identical on 1 and 2 threads", "[sph][threads]") {
+TEST_CASE("SPH results are bitwise identical on 1 2 3 4 and 8 threads", "[sph][threads]") {
+  // The pair loop's bands are fixed by the particles' rows, not the threads
+  // (ForceLoop.hpp): 3, 4 and 8 threads split them unevenly, each thread
+  // with bands of its own. One coupling interval, about 300 steps
+  // with the roll already started (kept short: 8 threads on a 2-core machine
+  // wait long at every barrier).
   SphTank one(sphtest::settings_from_yaml(violent_tank(1)));
-  SphTank two(sphtest::settings_from_yaml(violent_tank(2)));
-  // One coupling interval, about 300 steps with the roll already started (kept
-  // short: two threads on a loaded 2-core machine wait long at every barrier).
   shake(one, 1);
-  shake(two, 1);
   const ParticleArrays& a = one.system().fluid();
-  const ParticleArrays& b = two.system().fluid();
-  REQUIRE(a.size() == b.size());
-  REQUIRE(one.system().steps() == two.system().steps());
-  const std::size_t bytes = a.size() * sizeof(double);
-  CHECK(std::memcmp(a.y.data(), b.y.data(), bytes) == 0);
-  CHECK(std::memcmp(a.z.data(), b.z.data(), bytes) == 0);
-  CHECK(std::memcmp(a.vy.data(), b.vy.data(), bytes) == 0);
-  CHECK(std::memcmp(a.vz.data(), b.vz.data(), bytes) == 0);
-  CHECK(std::memcmp(a.rho.data(), b.rho.data(), bytes) == 0);
-  const double m1 = one.moment_kinematic(), m2 = two.moment_kinematic();
-  const double f1 = one.moment_force(), f2 = two.moment_force();
-  CHECK(std::memcmp(&m1, &m2, sizeof m1) == 0);
-  CHECK(std::memcmp(&f1, &f2, sizeof f1) == 0);
+  const std::size_t bands = one.system().pair_scratch().band_begin.size() - 1;
+  INFO(bands << " bands");
+  CHECK(bands > 8);  // more than the old fixed four, and than the most threads here
+  const double m1 = one.moment_kinematic(), f1 = one.moment_force();
+  for (int threads : {2, 3, 4, 8}) {
+    INFO(threads << " threads");
+    SphTank other(sphtest::settings_from_yaml(violent_tank(threads)));
+    shake(other, 1);
+    const ParticleArrays& b = other.system().fluid();
+    REQUIRE(a.size() == b.size());
+    REQUIRE(one.system().steps() == other.system().steps());
+    const std::size_t bytes = a.size() * sizeof(double);
+    CHECK(std::memcmp(a.y.data(), b.y.data(), bytes) == 0);
+    CHECK(std::memcmp(a.z.data(), b.z.data(), bytes) == 0);
+    CHECK(std::memcmp(a.vy.data(), b.vy.data(), bytes) == 0);
+    CHECK(std::memcmp(a.vz.data(), b.vz.data(), bytes) == 0);
+    CHECK(std::memcmp(a.rho.data(), b.rho.data(), bytes) == 0);
+    const double m2 = other.moment_kinematic(), f2 = other.moment_force();
+    CHECK(std::memcmp(&m1, &m2, sizeof m1) == 0);
+    CHECK(std::memcmp(&f1, &f2, sizeof f1) == 0);
+  }
 }
 
 // The predictor-corrector's second evaluation of a step finds the particles
