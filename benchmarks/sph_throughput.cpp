@@ -20,7 +20,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -165,6 +167,18 @@ int main(int argc, char** argv) {
     std::printf("particle force evals / s   %.4g\n", evals * n_fluid / wall);
     std::printf("particle-steps / s         %.4g (fluid + wall)\n", s.steps() * double(n_fluid + n_wall) / wall);
     std::printf("final moment (kinematic)   %.10g N m\n", sph.moment_kinematic());
+    {
+      // FNV-1a of the final fluid state's bits: equal for runs that agree bit for bit (any thread count).
+      std::uint64_t h = 1469598103934665603ull;
+      const slosh::sph::ParticleArrays& f = s.fluid();
+      for (const auto* v : {&f.y, &f.z, &f.vy, &f.vz, &f.rho})
+        for (double x : *v) {
+          std::uint64_t b;
+          std::memcpy(&b, &x, 8);
+          for (int k = 0; k < 8; ++k) h = (h ^ ((b >> (8 * k)) & 0xff)) * 1099511628211ull;
+        }
+      std::printf("final state hash           %016llx\n", static_cast<unsigned long long>(h));
+    }
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "sph_throughput: " << e.what() << "\n";
