@@ -3,11 +3,13 @@
 // over the kernel and the viscosity so that both are inlined.
 //
 // Symmetric form: each pair is evaluated once and its terms are added to both
-// particles. Determinism: the cell rows are cut into a fixed number of bands
-// (set by the geometry, not the thread count), each swept by one thread in
-// cell order; a band's pairs reach only into the first rows of the next band,
-// whose sums go to a halo accumulator added afterwards in a fixed order. So
-// results are bitwise independent of the number of threads.
+// particles. Determinism: the cell rows are cut into bands (up to 64, set by
+// the particles' rows, never by the thread count), each swept by one thread
+// in cell order; a band's pairs reach only into the first rows of the next
+// band, whose sums go to a halo accumulator added afterwards in a fixed
+// order. So results are bitwise independent of the number of threads, and
+// any number of threads can share the bands (docs/sph.md "Performance and
+// determinism").
 //
 // For target a and source b (r_ab = r_a - r_b, F = (1/r) dW/dr):
 //   drho_a/dt += m_b v_ab . r_ab F                                   (continuity)
