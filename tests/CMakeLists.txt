@@ -49,6 +49,7 @@ set(sph_tests
   sph/test_sph_dambreak.cpp
   sph/test_sph_corner.cpp
   sph/test_sph_shifting.cpp
+  sph/test_sph_sweep_threads.cpp
 )
 
 set(shallow_water_tests
