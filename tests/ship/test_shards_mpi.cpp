@@ -67,13 +67,14 @@ TEST_CASE("mpirun -n 3 slosh sweep gives the serial sweep files bit for bit", "[
 TEST_CASE("A killed MPI rank is reported with the frequencies rank 0 never received", "[mpi]") {
   const std::string dir = temp_dir("mpi-kill");
   const std::string exe = SLOSH_EXE;
-  // Six frequencies of about a second each (more under load: 400 periods
-  // marched by the study's protocol; shooting would take a fraction of
-  // that): rank 1 is killed while it runs one.
+  // Six frequencies of several seconds each (4000 periods marched by the
+  // study's protocol, about 3 s on an idle core; shooting would take a
+  // fraction of that): rank 1 is killed while it runs one. With 400 periods
+  // (0.3 s each) the farm could finish before the kill on an idle machine.
   std::ofstream(dir + "/study.yaml") << "ship: " << data("ships/reference_barge.yaml")
                                      << "\nwaves: {steepness: 7.35e-3}\nsweep: {omega: [6.14], protocol: study}\n";
   const std::string cmd = mpirun(3) + exe + " sweep " + dir + "/study.yaml" +
-                          " --omega 4.61,5.37,6.14,6.52,7.29,8.06 --periods 400 --out " + dir + "/out";
+                          " --omega 4.61,5.37,6.14,6.52,7.29,8.06 --periods 4000 --out " + dir + "/out";
   REQUIRE(exit_code("(" + cmd + " > " + dir + "/out.txt 2> " + dir + "/err.txt & echo $! > " + dir +
                     "/pid; wait $!; echo $? > " + dir + "/rc) > /dev/null 2>&1 &") == 0);
   pid_t launcher = 0, rank1 = 0;
