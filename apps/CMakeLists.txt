@@ -14,6 +14,7 @@ add_library(slosh_app STATIC
   ResultTables.cpp
   RunCommand.cpp
   SeaStateCommand.cpp
+  SeaStateTasks.cpp
   Signals.cpp
   Shard.cpp
   SweepCommand.cpp

@@ -30,7 +30,8 @@ const char* kHelp =
     "When the first scene has a seastate section, every scene is rolled in that sea\n"
     "instead (slosh seastate) and DIR/seastate_compare.csv gives each scene's roll std\n"
     "and its RMS reduction against the first; DIR/LABEL/seastate.h5 and .csv each.\n"
-    "--shard K/N runs only tasks j (scene s, frequency i: j = s x frequencies + i)\n"
+    "--shard K/N runs only tasks j (scene s, frequency i: j = s x frequencies + i;\n"
+    "of seastate scenes seed i: j = s x seeds + i)\n"
     "with j mod N = K-1 and writes DIR/compare.shard alone, for `slosh merge`; under\n"
     "mpirun or srun the tasks run as an MPI task farm and rank 0 writes the files.\n";
 
@@ -80,7 +81,6 @@ int cmd_compare(const Args& a) {
     if (labels.size() != scenes.size()) throw UsageError("--labels needs one label per scene");
     check_labels(labels, a.get("labels").has_value());
     if (scenes[0].seastate) {  // RMS reduction in an irregular sea
-      if (a.get("shard")) throw UsageError("--shard splits a frequency compare; a sea-state compare runs whole");
       return compare_seastates(a, scenes, labels);
     }
     const std::vector<double> omegas = a.numbers("omega").value_or(scenes[0].sweep_omegas);

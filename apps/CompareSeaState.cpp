@@ -4,10 +4,12 @@
 #include "apps/OutputFolder.hpp"
 #include "apps/ResultTables.hpp"
 #include "apps/SeaStateOutput.hpp"
+#include "apps/Shard.hpp"
 #include "apps/Signals.hpp"
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 namespace slosh::app {
 
@@ -17,14 +19,22 @@ ExitCode compare_seastates(const Args& a, const std::vector<RollScene>& scenes, 
   SeaStateSettings s = *scenes[0].seastate;
   if (auto v = a.number("jobs", 0, 1024)) s.jobs = static_cast<int>(*v);
   const std::string dir = a.out_dir();
-  const OutputFolder folder(dir, "compare");
+  // Tasks scene x seed (s * seeds + i): all here, a shard, the MPI farm or a merge (apps/Shard.hpp).
+  TaskSplit split(a, "compare", scenes.size() * static_cast<std::size_t>(s.seeds), {"labels"});
+  std::vector<std::string> texts;
+  for (const auto& sc : scenes) texts.push_back(scene_yaml(sc));
+  split.check_scenes(texts);
+  std::vector<SeaStatePlan> plans;
+  for (const auto& sc : scenes) plans.push_back(plan_seastate(sc, s));
+  std::optional<OutputFolder> folder;  // checked, created and locked before computing
+  if (split.writes_results() || split.mode() == TaskSplit::Mode::Shard) folder.emplace(dir, "compare");
   const InterruptGuard guard("compare");
-  std::vector<SeaStateResult> results;
-  for (std::size_t i = 0; i < scenes.size(); ++i) {
-    results.push_back(run_seastate_reporting(scenes[i], s, labels[i]));
-    for (const std::string& w : results.back().warnings)
+  std::optional<std::vector<SeaStateResult>> ran = run_seastate_tasks(split, plans, labels, texts, dir);
+  if (!ran) return kOk;  // a shard (its record written) or an MPI worker
+  const std::vector<SeaStateResult>& results = *ran;
+  for (std::size_t i = 0; i < scenes.size(); ++i)
+    for (const std::string& w : results[i].warnings)
       std::fprintf(stderr, "slosh compare: warning: %s: %s\n", labels[i].c_str(), w.c_str());
-  }
 
   // Every scene's seastate.h5 and seastate.csv under LABEL/, then seastate_compare.csv last.
   std::vector<std::string> files;

@@ -22,8 +22,9 @@ const char* kHelp =
     "Joins the output folders of `slosh sweep SCENE --shard K/N` (every K from\n"
     "1 to N, each once) into DIR/sweep.csv and DIR/sweep.h5, the files one\n"
     "`slosh sweep SCENE` writes; likewise the shards of `slosh compare`,\n"
-    "`slosh forced` and `slosh design` (DIR/compare.shard, forced.shard,\n"
-    "design.shard) into their files (design: the confirmation runs here).\n"
+    "`slosh forced`, `slosh design` and `slosh seastate` (DIR/compare.shard,\n"
+    "forced.shard, design.shard, seastate.shard) into their files (design: the\n"
+    "confirmation runs here).\n"
     "Refuses (exit 3, nothing written) shards of\n"
     "different scenes, frequencies, options or slosh versions, a shard given\n"
     "twice and missing shards (named with their frequencies). The scene file\n"
@@ -51,7 +52,7 @@ class ReplaySource : public SweepSource {
   std::vector<SweepPoint> points_;
 };
 
-/// compare and forced shards: the command itself writes the files, from the shards' results.
+/// compare, forced, design and seastate shards: the command itself writes the files, from the shards' results.
 int merge_tasks(const std::vector<TaskShardRecord>& shards, const std::string& out_dir) {
   std::vector<std::string> results = join_task_shards(shards);
   const TaskShardRecord& first = shards.front();
@@ -73,7 +74,10 @@ int merge_tasks(const std::vector<TaskShardRecord>& shards, const std::string& o
   for (std::string& w : words) argv.push_back(w.data());
   const Args args(static_cast<int>(argv.size()) - 1, argv.data() + 1);
   set_task_replay(std::make_shared<const TaskShardRecord>(first), std::move(results));
-  const int rc = first.command == "compare" ? cmd_compare(args) : first.command == "forced" ? cmd_forced(args) : cmd_design(args);
+  const int rc = first.command == "compare"    ? cmd_compare(args)
+                 : first.command == "forced"   ? cmd_forced(args)
+                 : first.command == "seastate" ? cmd_seastate(args)
+                                               : cmd_design(args);
   set_task_replay(nullptr, {});
   return rc;
 }

@@ -4,17 +4,20 @@
 #include "apps/OutputFolder.hpp"
 #include "apps/ResultTables.hpp"
 #include "apps/SeaStateOutput.hpp"
+#include "apps/Shard.hpp"
 #include "apps/Signals.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 namespace slosh::app {
 
 namespace {
 const char* kHelp =
-    "usage: slosh seastate SCENE [--hs H] [--tp T] [--gamma G] [--duration S] [--seeds N] [--jobs J] [--out DIR]\n"
+    "usage: slosh seastate SCENE [--hs H] [--tp T] [--gamma G] [--duration S] [--seeds N] [--jobs J]\n"
+    "                      [--shard K/N] [--out DIR]\n"
     "Rolls the scene's ship (and its tank) in a long-crested irregular sea: the\n"
     "scene's seastate section (spectrum jonswap | pierson_moskowitz | ittc, hs,\n"
     "tp, gamma, duration, seeds, ...), the options overriding it. Always the\n"
@@ -25,7 +28,13 @@ const char* kHelp =
     "roll_significant_deg, roll_max_deg, wave_std_m; then the row seed = all;\n"
     "slosh columns seastate.csv) and DIR/seastate.h5 (the roll record of every\n"
     "seed, the Welch roll spectrum, the wave spectrum, the confidence interval\n"
-    "over seeds). Plot with tools/plot_seastate.py OUT.png DIR/seastate.h5.\n";
+    "over seeds). Plot with tools/plot_seastate.py OUT.png DIR/seastate.h5.\n"
+    "Across machines: --shard K/N runs only the seeds i (from 0) with i mod N =\n"
+    "K-1 (on J threads) and writes DIR/seastate.shard alone; `slosh merge DIR1\n"
+    "... --out DIR` joins the N shards into the seastate.csv and seastate.h5 of\n"
+    "one run. Under mpirun or srun the seeds run as an MPI task farm and rank 0\n"
+    "writes the files. Either way the numbers are those of a single run, bit\n"
+    "for bit (but each seed's measured wall_s).\n";
 }  // namespace
 
 SeaStateSettings seastate_settings(const Args& a, const RollScene& sc) {
@@ -53,12 +62,6 @@ SeaStateSettings seastate_settings(const Args& a, const RollScene& sc) {
     s.sample_interval = 0.0;
   }
   return s;
-}
-
-SeaStateResult run_seastate_reporting(const RollScene& sc, const SeaStateSettings& s, const std::string& label) {
-  return run_seastate(sc, s, [&](int done, int total) {
-    std::fprintf(stderr, "seastate %s: %d/%d seeds done\n", label.c_str(), done, total);
-  });
 }
 
 void write_seastate_csv(const std::string& csv_path, const std::string& name, const SeaStateResult& r) {
@@ -163,14 +166,23 @@ void write_seastate_h5(const std::string& h5_path, const RollScene& sc, const Se
 int cmd_seastate(const Args& a) {
   if (a.help()) return std::fputs(kHelp, stdout), kOk;
   return guarded("seastate", [&] {
-    a.allow({"hs", "tp", "gamma", "duration", "seeds", "jobs", "out"});
+    a.allow({"hs", "tp", "gamma", "duration", "seeds", "jobs", "out", "shard"});
+    if (const auto v = a.get("shard")) ShardSpec::parse(*v);  // a bad --shard is refused before anything is read
     check_output_path(a.out_dir());
     const RollScene sc = load(a.scene());
     const SeaStateSettings s = seastate_settings(a, sc);
     const std::string dir = a.out_dir();
-    const OutputFolder folder(dir, "seastate");
+    // The seeds: all here, a shard, the MPI farm or a merge (apps/Shard.hpp); options that change the numbers recorded.
+    TaskSplit split(a, "seastate", static_cast<std::size_t>(s.seeds), {"hs", "tp", "gamma", "duration", "seeds"});
+    const std::vector<std::string> texts = {scene_yaml(sc)};
+    split.check_scenes(texts);
+    const std::vector<SeaStatePlan> plans = {plan_seastate(sc, s)};
+    std::optional<OutputFolder> folder;  // checked, created and locked before computing
+    if (split.writes_results() || split.mode() == TaskSplit::Mode::Shard) folder.emplace(dir, "seastate");
     const InterruptGuard guard("seastate");
-    const SeaStateResult r = run_seastate_reporting(sc, s, sc.file);
+    std::optional<std::vector<SeaStateResult>> results = run_seastate_tasks(split, plans, {sc.file}, texts, dir);
+    if (!results) return kOk;  // a shard (its record written) or an MPI worker
+    const SeaStateResult& r = results->front();
     ResultSet set(dir, "seastate", {"seastate.h5", "seastate.csv"});
     write_seastate_h5(set.temp("seastate.h5"), sc, r);
     write_seastate_csv(set.temp("seastate.csv"), dir + "/seastate.csv", r);

@@ -7,7 +7,9 @@
 #include "apps/ResultFiles.hpp"
 #include "shipdynamics/SeaState.hpp"
 
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace slosh::app {
 
@@ -15,8 +17,17 @@ namespace slosh::app {
 /// and --jobs applied (where a allows them); throws UsageError naming what is missing.
 SeaStateSettings seastate_settings(const Args& a, const RollScene& sc);
 
-/// Runs the sea state with a progress line on stderr.
-SeaStateResult run_seastate_reporting(const RollScene& sc, const SeaStateSettings& s, const std::string& label);
+class TaskSplit;
+
+/// The seeds of the plans (all with the same number of seeds; plan p's seed i
+/// is task p * seeds + i) as split says, with a progress line per seed on
+/// stderr. Returns every plan's result where this process writes the files;
+/// nothing on an MPI worker and for a shard (which has written
+/// DIR/COMMAND.shard, scene_texts: the scenes' scene_yaml).
+std::optional<std::vector<SeaStateResult>> run_seastate_tasks(TaskSplit& split, const std::vector<SeaStatePlan>& plans,
+                                                              const std::vector<std::string>& labels,
+                                                              const std::vector<std::string>& scene_texts,
+                                                              const std::string& dir);
 
 /// Writes seastate.h5 to h5_path and seastate.csv to csv_path (a ResultSet's temporaries).
 void write_seastate_h5(const std::string& h5_path, const RollScene& sc, const SeaStateResult& r);

@@ -154,8 +154,11 @@ TaskSplit::TaskSplit(const Args& a, const std::string& command, std::size_t task
     if (const auto v = a.get(o)) words_.insert(words_.end(), {"--" + o, *v});
   if (const auto s = a.get("shard")) shard_ = ShardSpec::parse(*s);
   if (installed_replay()) {
-    if (installed_replay()->first->command != command_ || installed_replay()->results.size() != tasks_)
-      throw std::logic_error("merge replay: another command or task count");
+    if (installed_replay()->first->command != command_) throw std::logic_error("merge replay: another command");
+    if (installed_replay()->results.size() != tasks_)  // e.g. the scene's seeds or frequencies edited since
+      throw SceneError(installed_replay()->first->file + ": the shards ran " +
+                       std::to_string(installed_replay()->results.size()) + " tasks, the scenes now give " +
+                       std::to_string(tasks_) + " (changed since the shards ran?)");
     mode_ = Mode::Replay;
     return;
   }
@@ -209,6 +212,10 @@ std::vector<std::string> TaskSplit::run(const std::function<std::string(std::siz
   throw std::logic_error("TaskSplit::run: the command runs its tasks itself here");
 }
 
+std::vector<std::size_t> TaskSplit::shard_tasks() const {
+  return mode_ == Mode::Shard ? shard_indices(*shard_, tasks_) : std::vector<std::size_t>{};
+}
+
 void TaskSplit::check_scenes(const std::vector<std::string>& scene_texts) const {
   if (mode_ != Mode::Replay) return;
   const TaskShardRecord& f = *installed_replay()->first;
@@ -253,7 +260,7 @@ void TaskSplit::write_record(const std::string& dir, const std::vector<std::stri
 
 bool read_task_shard_record(const std::string& dir, TaskShardRecord& rec) {
   std::string all;
-  for (const char* c : {"compare", "forced", "design"}) {
+  for (const char* c : {"compare", "forced", "design", "seastate"}) {
     std::ifstream in(dir + "/" + c + ".shard", std::ios::binary);
     if (!in) continue;
     if (!rec.file.empty()) throw SceneError(dir + ": holds the shards of two commands");

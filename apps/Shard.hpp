@@ -54,9 +54,10 @@ class SweepSplit {
   bool farm_ = false;
 };
 
-/// How `slosh compare`, `slosh forced` and `slosh design` spread their
-/// independent tasks (compare: scene x frequency, task s * frequencies + i;
-/// forced: the frequencies; design: the candidates): all here (the default: the command runs them its own way),
+/// How `slosh compare`, `slosh forced`, `slosh design` and `slosh seastate`
+/// spread their independent tasks (compare: scene x frequency, task
+/// s * frequencies + i, or of seastate scenes scene x seed, s * seeds + i;
+/// forced: the frequencies; design: the candidates; seastate: the seeds): all here (the default: the command runs them its own way),
 /// one shard (--shard K/N: tasks i with i % N == K - 1; the shard writes
 /// only DIR/COMMAND.shard, its tasks' exact results, for `slosh merge`), the
 /// MPI task farm (under mpirun or srun; rank 0 writes the files), or the
@@ -66,7 +67,7 @@ class SweepSplit {
 class TaskSplit {
  public:
   enum class Mode { Here, Shard, Farm, Replay };
-  /// a: the command line; command: "compare", "forced" or "design"; tasks: how many;
+  /// a: the command line; command: "compare", "forced", "design" or "seastate"; tasks: how many;
   /// options: the command's options that change its results (recorded and checked by merge).
   TaskSplit(const Args& a, const std::string& command, std::size_t tasks, const std::vector<std::string>& options);
   Mode mode() const { return mode_; }
@@ -77,6 +78,9 @@ class TaskSplit {
   std::vector<std::string> run(const std::function<std::string(std::size_t)>& task,
                                const std::function<void(std::size_t, const std::string&)>& progress,
                                const std::function<std::string(std::size_t)>& describe);
+  /// A shard's tasks (i % N == K - 1), for a command that runs them its own
+  /// way (seastate: on its threads) and hands them to write_record; empty otherwise.
+  std::vector<std::size_t> shard_tasks() const;
   /// Replay: throws SceneError where the scenes (scene_yaml) are not those the shards ran.
   void check_scenes(const std::vector<std::string>& scene_texts) const;
   /// A shard's DIR/COMMAND.shard; scene_texts: the resolved scenes (scene_yaml).
@@ -91,7 +95,7 @@ class TaskSplit {
   std::vector<std::string> words_;  ///< positional arguments and result-changing options, as given
 };
 
-/// A compare, forced or design shard's record (DIR/COMMAND.shard), as read back.
+/// A compare, forced, design or seastate shard's record (DIR/COMMAND.shard), as read back.
 struct TaskShardRecord {
   std::string file, command, version, cwd;
   std::vector<std::string> words, scene_texts;
@@ -101,7 +105,7 @@ struct TaskShardRecord {
   std::vector<std::string> results;  ///< of indices, in that order
 };
 
-/// Reads DIR/compare.shard, forced.shard or design.shard, whichever is there (throws
+/// Reads DIR/compare.shard, forced.shard, design.shard or seastate.shard, whichever is there (throws
 /// SceneError for a bad one); false when DIR holds neither (a sweep's shard, or no shard).
 bool read_task_shard_record(const std::string& dir, TaskShardRecord& out);
 

@@ -88,8 +88,7 @@ SeaStateSeed run_seed(const RollScene& sc, const SeaStateSettings& s, const SeaS
 
 }  // namespace
 
-SeaStateResult run_seastate(const RollScene& given, const SeaStateSettings& settings,
-                            const std::function<void(int, int)>& progress) {
+SeaStatePlan plan_seastate(const RollScene& given, const SeaStateSettings& settings) {
   if (!given.ship) throw SceneError(given.file + ": key 'ship': a sea state needs a ship scene");
   // Always the Cummins form: frozen coefficients mean nothing in an irregular sea.
   if (given.radiation_given && !given.cummins)
@@ -137,29 +136,39 @@ SeaStateResult run_seastate(const RollScene& given, const SeaStateSettings& sett
   r.roll_variance_error_gaussian = sample_variance_error(spectrum, H, band.first, band.second, s.duration);
   r.roll_variance_error_synthesis =
       synthesis_variance_error(spectrum, H, band.first, band.second, s.components, s.duration);
+  return SeaStatePlan{std::move(sc), s, spectrum, X, H, std::move(r)};
+}
 
+SeaStateSeed run_seastate_seed(const SeaStatePlan& p, int i) {
+  return run_seed(p.scene, p.settings, p.spectrum, p.X, p.H, p.settings.seed_base + static_cast<std::uint64_t>(i));
+}
+
+std::vector<SeaStateSeed> run_seastate_seeds(const SeaStatePlan& p, const std::vector<int>& which,
+                                             const std::function<void(int, int)>& progress) {
   // The seeds at once, each in its own slot.
-  const int n = s.seeds;
-  r.seeds.resize(n);
+  const int n = static_cast<int>(which.size());
+  std::vector<SeaStateSeed> out(n);
+  RollScene sc = p.scene;
   const auto* threaded = dynamic_cast<const ThreadedTankParams*>(sc.tank.params.get());
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int asked = s.jobs > 0 ? s.jobs : cores;
+  const int asked = p.settings.jobs > 0 ? p.settings.jobs : cores;
   const ParallelSplit split = threaded ? choose_split(n, asked, threaded->threads(), cores, true)
-                                       : ParallelSplit{std::min(asked, n), 1, false};
+                                       : ParallelSplit{std::max(1, std::min(asked, n)), 1, false};
   if (threaded && split.threads != threaded->threads()) sc.tank.params = threaded->with_threads(split.threads);
   std::atomic<int> next{0}, done{0};
   std::mutex m;
   std::exception_ptr error;
   auto worker = [&] {
     for (;;) {
-      const int i = next++;
-      if (i >= n) return;
+      const int j = next++;
+      if (j >= n) return;
       {
         std::lock_guard<std::mutex> g(m);
         if (error) return;
       }
       try {
-        r.seeds[i] = run_seed(sc, s, spectrum, X, H, s.seed_base + static_cast<std::uint64_t>(i));
+        out[j] = run_seed(sc, p.settings, p.spectrum, p.X, p.H,
+                          p.settings.seed_base + static_cast<std::uint64_t>(which[j]));
       } catch (...) {
         std::lock_guard<std::mutex> g(m);
         if (!error) error = std::current_exception();
@@ -175,7 +184,12 @@ SeaStateResult run_seastate(const RollScene& given, const SeaStateSettings& sett
   worker();
   for (auto& th : pool) th.join();
   if (error) std::rethrow_exception(error);
+  return out;
+}
 
+SeaStateResult finish_seastate(const SeaStatePlan& p, std::vector<SeaStateSeed> seeds) {
+  SeaStateResult r = p.head;
+  r.seeds = std::move(seeds);
   std::vector<double> sd, sig, mx, ws;
   for (const SeaStateSeed& x : r.seeds) {
     sd.push_back(x.roll_stats.std);
@@ -189,6 +203,14 @@ SeaStateResult run_seastate(const RollScene& given, const SeaStateSettings& sett
   r.roll_max = seed_spread(mx);
   r.wave_std = seed_spread(ws);
   return r;
+}
+
+SeaStateResult run_seastate(const RollScene& scene, const SeaStateSettings& settings,
+                            const std::function<void(int, int)>& progress) {
+  const SeaStatePlan p = plan_seastate(scene, settings);
+  std::vector<int> all(p.settings.seeds);
+  for (int i = 0; i < p.settings.seeds; ++i) all[i] = i;
+  return finish_seastate(p, run_seastate_seeds(p, all, progress));
 }
 
 }  // namespace slosh

@@ -79,6 +79,35 @@ ExcitationRao roll_excitation_rao(const Ship& ship);
 /// A(w) = A44_inf + Im K_fit(iw) / w, B(w) = Re K_fit(iw).
 ExcitationRao linear_roll_rao(const Ship& ship, const CumminsRoll& radiation);
 
+/// What every seed of one sea state shares, prepared alike by every process
+/// that runs some of its seeds (a shard, an MPI rank): the scene with its
+/// radiation memory, the settings with their defaults resolved, the spectrum,
+/// the excitation X44 and the linear ballast H, and the result's seed-free part.
+struct SeaStatePlan {
+  RollScene scene;
+  SeaStateSettings settings;
+  SeaSpectrum spectrum;
+  ExcitationRao X, H;
+  SeaStateResult head;  ///< everything but the seeds and the spreads over them
+};
+
+/// Checks the scene and settings (SceneError) and prepares the plan.
+SeaStatePlan plan_seastate(const RollScene& scene, const SeaStateSettings& s);
+
+/// Realisation i (seed settings.seed_base + i) with the scene's tank as it is;
+/// throws SolverError when it fails. Independent of which seeds run beside it.
+SeaStateSeed run_seastate_seed(const SeaStatePlan& plan, int i);
+
+/// Realisations `which` at once on settings.jobs threads (0 = one per core;
+/// the tank's own threads chosen so that the cores are not oversubscribed);
+/// out[j] is realisation which[j]. progress(done, total) after each.
+std::vector<SeaStateSeed> run_seastate_seeds(const SeaStatePlan& plan, const std::vector<int>& which,
+                                             const std::function<void(int, int)>& progress = {});
+
+/// The result from every realisation 0..seeds-1 in order: the spreads over the
+/// seeds and the seeds' warnings.
+SeaStateResult finish_seastate(const SeaStatePlan& plan, std::vector<SeaStateSeed> seeds);
+
 /// Runs every seed; progress(done, total) after each. Throws SceneError for
 /// bad settings and SimulationError when a seed fails (no partial result).
 SeaStateResult run_seastate(const RollScene& scene, const SeaStateSettings& s,

@@ -9,6 +9,13 @@ namespace slosh {
 // a merged or MPI sweep silently loses it: these sizes fail the build until
 // it is (then update them, after adding the field to write_point/read_point).
 static_assert(sizeof(SweepPoint) == sizeof(WaveRunResult) + sizeof(double), "SweepPoint: serialise the new field");
+static_assert(sizeof(RecordStatistics) == 4 * sizeof(double), "RecordStatistics: serialise the new field");
+static_assert(sizeof(WelchSpectrum) == 2 * sizeof(std::vector<double>) + sizeof(double) + sizeof(long),
+              "WelchSpectrum: serialise the new field");
+static_assert(sizeof(SeaStateSeed) == sizeof(std::uint64_t) + 3 * sizeof(std::vector<double>) +
+                                          2 * sizeof(RecordStatistics) + 2 * sizeof(WelchSpectrum) + sizeof(double) +
+                                          sizeof(SolverStats) + sizeof(double) + sizeof(std::vector<std::string>),
+              "SeaStateSeed: serialise the new field");
 static_assert(sizeof(HydroCoefficients) == 4 * sizeof(double), "HydroCoefficients: serialise the new field");
 static_assert(sizeof(SolverStats) == 5 * sizeof(long), "SolverStats: serialise the new field");
 static_assert(sizeof(RollExtremum) == 2 * sizeof(double), "RollExtremum: serialise the new field");
@@ -361,6 +368,76 @@ SweepPoint point_from_bytes(const std::string& bytes, const std::string& what) {
   SweepPoint p = read_point(r);
   if (!r.done()) r.fail("trailing bytes after the record");
   return p;
+}
+
+namespace {
+void write_record_stats(ByteWriter& w, const RecordStatistics& s) {
+  w.f64(s.mean);
+  w.f64(s.std);
+  w.f64(s.significant);
+  w.f64(s.max_abs);
+}
+RecordStatistics read_record_stats(ByteReader& r) {
+  RecordStatistics s;
+  s.mean = r.f64();
+  s.std = r.f64();
+  s.significant = r.f64();
+  s.max_abs = r.f64();
+  return s;
+}
+void write_welch(ByteWriter& w, const WelchSpectrum& s) {
+  w.doubles(s.omega);
+  w.doubles(s.density);
+  w.f64(s.d_omega);
+  w.i64(s.segments);
+}
+WelchSpectrum read_welch(ByteReader& r) {
+  WelchSpectrum s;
+  s.omega = r.doubles();
+  s.density = r.doubles();
+  s.d_omega = r.f64();
+  s.segments = static_cast<int>(r.i64());
+  return s;
+}
+}  // namespace
+
+std::string seed_bytes(const SeaStateSeed& s) {
+  ByteWriter w;
+  w.u64(s.seed);
+  w.doubles(s.time);
+  w.doubles(s.roll);
+  w.doubles(s.elevation);
+  write_record_stats(w, s.roll_stats);
+  write_record_stats(w, s.wave_stats);
+  write_welch(w, s.roll_spectrum);
+  write_welch(w, s.wave_spectrum);
+  w.f64(s.linear_roll_variance);
+  write_stats(w, s.solver);
+  w.f64(s.wall_s);
+  w.u64(s.warnings.size());
+  for (const std::string& x : s.warnings) w.text(x);
+  return w.bytes();
+}
+
+SeaStateSeed seed_from_bytes(const std::string& bytes, const std::string& what) {
+  ByteReader r(bytes, what);
+  SeaStateSeed s;
+  s.seed = r.u64();
+  s.time = r.doubles();
+  s.roll = r.doubles();
+  s.elevation = r.doubles();
+  s.roll_stats = read_record_stats(r);
+  s.wave_stats = read_record_stats(r);
+  s.roll_spectrum = read_welch(r);
+  s.wave_spectrum = read_welch(r);
+  s.linear_roll_variance = r.f64();
+  s.solver = read_stats(r);
+  s.wall_s = r.f64();
+  const std::uint64_t n = r.u64();
+  if (n > 1u << 20) r.fail("impossible warning count");
+  for (std::uint64_t i = 0; i < n; ++i) s.warnings.push_back(r.text());
+  if (!r.done()) r.fail("trailing bytes after the record");
+  return s;
 }
 
 }  // namespace slosh

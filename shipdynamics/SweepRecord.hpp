@@ -6,6 +6,7 @@
 // writes (issue 15).
 
 #include "shipdynamics/ForcedRoll.hpp"
+#include "shipdynamics/SeaState.hpp"
 #include "shipdynamics/Sweep.hpp"
 
 #include <cstdint>
@@ -64,5 +65,9 @@ void write_forced(ByteWriter& w, const ForcedRun& f);
 ForcedRun read_forced(ByteReader& r);
 std::string forced_bytes(const ForcedRun& f);
 ForcedRun forced_from_bytes(const std::string& bytes, const std::string& what);
+
+/// One realisation of a sea state (slosh seastate, a sea-state compare).
+std::string seed_bytes(const SeaStateSeed& s);
+SeaStateSeed seed_from_bytes(const std::string& bytes, const std::string& what);
 
 }  // namespace slosh

@@ -91,7 +91,7 @@ catch_discover_tests(slosh_bem_tests)
 
 # Sweeps across processes (issue 15): --shard K/N and slosh merge, and with
 # MPI the task farm under mpirun (3 ranks, oversubscribed: CI has 2 cores).
-set(shard_tests ship/test_shards.cpp ship/test_shards_tasks.cpp ship/test_shards_threads.cpp)
+set(shard_tests ship/test_shards.cpp ship/test_shards_tasks.cpp ship/test_shards_threads.cpp ship/test_shards_seastate.cpp)
 if(SLOSH_HAVE_MPI)
   list(APPEND shard_tests ship/test_shards_mpi.cpp)
 endif()

@@ -131,3 +131,36 @@ TEST_CASE("mpirun -n 3 slosh compare forced and design give the serial files bit
   CHECK(read_text(dir + "/dm/design.csv") == read_text(dir + "/ds/design.csv"));
   CHECK(h5_without_wall(dir + "/dm/design.h5") == h5_without_wall(dir + "/ds/design.h5"));
 }
+
+TEST_CASE("mpirun -n 3 slosh seastate and a sea-state compare give the serial files bit for bit", "[mpi][seastate]") {
+  const std::string dir = temp_dir("mpi-seastate");
+  const std::string exe = SLOSH_EXE;
+  const std::string ship = data("ships/reference_barge.yaml");
+  const std::string sea = "seastate: {spectrum: jonswap, hs: 0.004, tp: 1.0, gamma: 3.3, duration: 4, seeds: 2}\n";
+  std::ofstream(dir + "/ballast.yaml") << "ship: " << ship << "\n" << sea;
+  std::ofstream(dir + "/case1.yaml") << "ship: " << ship << "\n" << sea
+                                     << "tank: {model: multimodal, breadth: 0.1665, length: 1.0, depth: 0.056, "
+                                        "height: 0.098, modes: 11, damping: {viscosity: 4.0e-5}}\n";
+  // seastate: the seeds.
+  const std::string ss = dir + "/ballast.yaml --seeds 4";
+  REQUIRE(exit_code(exe + " seastate " + ss + " --out " + dir + "/ss > /dev/null 2>&1") == 0);
+  const std::string err = dir + "/mpi.err";
+  REQUIRE(exit_code(mpirun(3) + exe + " seastate " + ss + " --out " + dir + "/sm > /dev/null 2> " + err) == 0);
+  CHECK(read_text(err).find("MPI task farm, 3 ranks (rank 0 runs tasks too), 4 tasks") != std::string::npos);
+  REQUIRE(file_exists(dir + "/ss/seastate.csv"));
+  CHECK(read_text(dir + "/sm/seastate.csv") == read_text(dir + "/ss/seastate.csv"));
+  const std::string serial_h5 = h5_without_wall(dir + "/ss/seastate.h5");
+  REQUIRE(serial_h5.find("seed_003") != std::string::npos);
+  CHECK(h5_without_wall(dir + "/sm/seastate.h5") == serial_h5);
+  // compare of seastate scenes: scene x seed.
+  const std::string cmp = dir + "/ballast.yaml " + dir + "/case1.yaml --labels ballast,mm";
+  REQUIRE(exit_code(exe + " compare " + cmp + " --out " + dir + "/cs > /dev/null 2>&1") == 0);
+  REQUIRE(exit_code(mpirun(3) + exe + " compare " + cmp + " --out " + dir + "/cm > /dev/null 2>&1") == 0);
+  REQUIRE(file_exists(dir + "/cs/seastate_compare.csv"));
+  CHECK(read_text(dir + "/cm/seastate_compare.csv") == read_text(dir + "/cs/seastate_compare.csv"));
+  for (const char* l : {"ballast", "mm"}) {
+    INFO(l);
+    CHECK(read_text(dir + "/cm/" + l + "/seastate.csv") == read_text(dir + "/cs/" + l + "/seastate.csv"));
+    CHECK(h5_without_wall(dir + "/cm/" + l + "/seastate.h5") == h5_without_wall(dir + "/cs/" + l + "/seastate.h5"));
+  }
+}
