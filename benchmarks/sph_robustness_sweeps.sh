@@ -17,9 +17,9 @@
 # failed = 1 and its message.
 #
 # Robust settings (issue 16 item 5, the shipped scenes' defaults): mDBC walls,
-# Wendland kernel, delta-SPH 0.1, particle shifting (lind), symplectic
-# integrator with C_f = 0.2, out-of-band repair, no XSPH, no tensile
-# correction. A job name ending in _study runs the *_study.yaml scene instead.
+# Wendland kernel, delta-SPH 0.1, symplectic integrator with C_f = 0.2,
+# out-of-band repair, no XSPH, no tensile correction, no particle shifting
+# (docs/sph.md "Robust defaults": shifting moves the resonant answers). A job name ending in _study runs the *_study.yaml scene instead.
 # The stress suite (forced roll 2-10 deg, T/T1 0.7-1.3, 200 periods) is
 # benchmarks/sph_stress_suite.sh.
 set -euo pipefail

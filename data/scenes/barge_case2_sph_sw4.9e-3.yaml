@@ -1,8 +1,8 @@
 # Issue 16's robust SPH settings (docs/sph.md "Robust defaults"): mDBC wall
-# particles, Wendland kernel, delta-SPH (delta = 0.1), particle shifting (Lind
-# et al. 2012), out-of-band repair, symplectic integrator (C_f = 0.2), no XSPH,
-# no tensile correction; the study's own settings, described below, are in
-# barge_case2_sph_sw4.9e-3_study.yaml.
+# particles, Wendland kernel, delta-SPH (delta = 0.1), out-of-band repair,
+# symplectic integrator (C_f = 0.2), no XSPH, no tensile correction, and no
+# particle shifting (it moves the resonant answers: docs/sph.md); the study's
+# own settings, described below, are in barge_case2_sph_sw4.9e-3_study.yaml.
 # Case 2 of docs/roll-model.md section 3 ("small depth", h/B = 0.168, the typical
 # anti-roll tank: 2 % of the displacement, first sloshing frequency about
 # 6.69 rad/s, tuned to the roll resonance) with the embedded SPH tank; the
@@ -32,7 +32,7 @@ tank:
     walls: mdbc
     density: delta
     delta: 0.1
-    shifting: lind
+    shifting: none   # lind is available; off by default: docs/sph.md "Robust defaults"
     out_of_band: repair
     integrator: symplectic
     courant: 0.2

@@ -1,8 +1,8 @@
 # Issue 16's robust SPH settings (docs/sph.md "Robust defaults"): mDBC wall
-# particles, Wendland kernel, delta-SPH (delta = 0.1), particle shifting (Lind
-# et al. 2012), out-of-band repair, symplectic integrator (C_f = 0.2), no XSPH,
-# no tensile correction; the study's own settings, described below, are in
-# tankB_lng_case4_sph_study.yaml.
+# particles, Wendland kernel, delta-SPH (delta = 0.1), out-of-band repair,
+# symplectic integrator (C_f = 0.2), no XSPH, no tensile correction, and no
+# particle shifting (it moves the resonant answers: docs/sph.md); the study's
+# own settings, described below, are in tankB_lng_case4_sph_study.yaml.
 # Reference tank B (docs/forced-rig.md section 4), case 4: section of an LNG membrane tank,
 # model scale 1/50, 900 x 508 mm, 62 mm long, water depth 483 mm, rolled 4 deg
 # about the centre of its bottom (SPHERIC test 10). Settings of the reference
@@ -30,7 +30,7 @@ tank:
     walls: mdbc
     density: delta
     delta: 0.1
-    shifting: lind
+    shifting: none   # lind is available; off by default: docs/sph.md "Robust defaults"
     out_of_band: repair
     integrator: symplectic
     courant: 0.2

@@ -58,7 +58,7 @@ TEST_CASE("Shipped case-2 and tank-B scenes run the robust settings and their st
     CHECK(robust.walls->name() == "mdbc");
     CHECK(robust.kernel == "wendland");
     CHECK(robust.density->make()->diffusion_delta() == 0.1);
-    CHECK(robust.shifting->name() == "lind");
+    CHECK(robust.shifting->name() == "none");  // shifting moves the resonant answers (docs/sph.md "Robust defaults")
     CHECK(robust.integrator->name() == "symplectic");
     CHECK(robust.out_of_band->action == OutOfBandAction::Repair);
     CHECK_FALSE(robust.xsph.on);
