@@ -13,6 +13,7 @@
 // fronts, their relative difference, the Ritter front a + 2 t sqrt(g H)),
 // and prints a summary. a, H: the column's width and height.
 
+#include "benchmarks/RigSphScene.hpp"
 #include "shipdynamics/SceneSection.hpp"
 #include "solver/SphScene.hpp"
 #include "solver/SphTank.hpp"
@@ -26,6 +27,7 @@
 #include <fstream>
 #include <iostream>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -73,18 +75,11 @@ int main(int argc, char** argv) {
       else if (k == "--out") out = v;
       else throw std::runtime_error("unknown option " + k);
     }
-    std::ostringstream text;
-    text << root;
-    slosh::SceneSection scene = slosh::SceneSection::load_string(text.str(), path);
-    slosh::ShipSite site;
-    site.on_ship = false;
-    slosh::SceneSection env = scene.optional_section("environment");
-    site.rho = env.number("density", 1000.0, slosh::Range::positive(), "kg/m^3");
-    site.g = env.number("gravity", 9.81, slosh::Range::positive(), "m/s^2");
-    env.finish();
-    slosh::SceneSection tank = scene.section("tank");
-    if (tank.choice("model", {"sph"}) != "sph") return 2;
-    const slosh::sph::SphTankSettings set = slosh::read_sph_tank_settings(tank, site);
+    std::optional<slosh::bench::RigSphScene> rig = slosh::bench::read_rig_sph_scene(root, path);
+    if (!rig) return 2;
+    slosh::SceneSection& scene = rig->scene;
+    const slosh::sph::SphTankSettings& set = rig->tank;
+    const slosh::ShipSite& site = rig->site;
     scene.finish();
     const slosh::sph::LiquidBox& box = set.sph.initial_liquid;
     if (!box.given()) throw std::runtime_error("the scene has no sph.initial_liquid box (the column)");

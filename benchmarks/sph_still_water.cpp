@@ -13,6 +13,7 @@
 // --walls replaces the scene's wall kind (its own keys removed);
 // --settling adds (or with 0 removes) the settling phase.
 
+#include "benchmarks/RigSphScene.hpp"
 #include "shipdynamics/SceneSection.hpp"
 #include "solver/SphScene.hpp"
 #include "solver/SphTank.hpp"
@@ -24,6 +25,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -54,18 +56,10 @@ int main(int argc, char** argv) {
       } else if (k == "--damping-time") sph["settling"]["damping_time"] = std::stod(v);
       else throw std::runtime_error("unknown option " + k);
     }
-    std::ostringstream text;
-    text << root;
-    slosh::SceneSection scene = slosh::SceneSection::load_string(text.str(), path);
-    slosh::ShipSite site;
-    site.on_ship = false;
-    slosh::SceneSection env = scene.optional_section("environment");
-    site.rho = env.number("density", 1000.0, slosh::Range::positive(), "kg/m^3");
-    site.g = env.number("gravity", 9.81, slosh::Range::positive(), "m/s^2");
-    env.finish();
-    slosh::SceneSection tank = scene.section("tank");
-    if (tank.choice("model", {"sph"}) != "sph") return 2;
-    const slosh::sph::SphTankSettings set = slosh::read_sph_tank_settings(tank, site);
+    std::optional<slosh::bench::RigSphScene> rig = slosh::bench::read_rig_sph_scene(root, path);
+    if (!rig) return 2;
+    const slosh::sph::SphTankSettings& set = rig->tank;
+    const slosh::ShipSite& site = rig->site;
     slosh::sph::SphTank t(set);
     const slosh::sph::SphSystem& s = t.system();
     const slosh::sph::TankGeometry g = s.geometry();

@@ -10,6 +10,7 @@
 // --evaluations-only K times K force evaluations of the initial state and
 // nothing else (a profiling aid for the pair loop; the state does not move).
 
+#include "benchmarks/RigSphScene.hpp"
 #include "shipdynamics/SceneSection.hpp"
 #include "solver/SphScene.hpp"
 
@@ -24,6 +25,7 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -59,18 +61,10 @@ int main(int argc, char** argv) {
         root["tank"]["sph"]["particles"] = std::atoi(v.c_str());
       } else throw std::runtime_error("unknown option " + k);
     }
-    std::ostringstream text;
-    text << root;
-    slosh::SceneSection scene = slosh::SceneSection::load_string(text.str(), path);
-    slosh::ShipSite site;
-    site.on_ship = false;
-    slosh::SceneSection env = scene.optional_section("environment");
-    site.rho = env.number("density", 1000.0, slosh::Range::positive(), "kg/m^3");
-    site.g = env.number("gravity", 9.81, slosh::Range::positive(), "m/s^2");
-    env.finish();
-    slosh::SceneSection tank = scene.section("tank");
-    if (tank.choice("model", {"sph"}) != "sph") return 2;
-    const slosh::sph::SphTankSettings set = slosh::read_sph_tank_settings(tank, site);
+    std::optional<slosh::bench::RigSphScene> rig = slosh::bench::read_rig_sph_scene(root, path);
+    if (!rig) return 2;
+    slosh::SceneSection& scene = rig->scene;
+    const slosh::sph::SphTankSettings& set = rig->tank;
     slosh::SceneSection forced = scene.section("forced");
     const double amp = forced.number("amplitude_deg", slosh::Range::positive(), "deg") * M_PI / 180.0;
     const double omega = forced.numbers("omega", slosh::Range::positive(), "rad/s").at(0);
