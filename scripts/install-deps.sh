@@ -15,6 +15,7 @@ packages=(
   catch2                # tests (v2)
   libopenmpi-dev openmpi-bin   # the MPI task farm (mpirun -n N slosh sweep ...); optional at build time
   python3 python3-matplotlib python3-numpy   # plots of sweep results
+  python3-yaml          # the long-run scripts of benchmarks/ edit scenes with it
 )
 
 missing=()
