@@ -10,13 +10,14 @@ namespace {
 constexpr double kDeg = 180.0 / M_PI;
 double flag(bool b) { return b ? 1.0 : 0.0; }
 
-// The run's out-of-band density repairs of an SPH tank: the last (largest)
-// value of its cumulative channel sph_repairs (docs/sph.md "Out-of-band
-// densities"); 0 for a tank without that channel.
-double sph_repairs(const History& h) {
+// The run's out-of-band density repairs or exclusions of an SPH tank: the
+// last (largest) value of its cumulative channel tank_sph_repairs or
+// tank_sph_excluded (docs/sph.md "Out-of-band densities"); 0 for a tank
+// without that channel.
+double sph_count(const History& h, const char* channel) {
   double n = 0.0;
   for (std::size_t c = 0; c < h.channels.size(); ++c)
-    if (h.channels[c].name == "tank_sph_repairs")
+    if (h.channels[c].name == channel)
       for (double v : h.columns[c])
         if (std::isfinite(v)) n = std::max(n, v);
   return n;
@@ -82,7 +83,11 @@ const Table<SweepPoint>& sweep_table() {
       {"sph_repairs", "",
        "SPH tank: particle densities repaired back into the band (`sph.out_of_band: repair`) up to the run's last "
        "sample; 0 for other tanks",
-       [](const P& p) { return sph_repairs(p.result.run.history); }, true},
+       [](const P& p) { return sph_count(p.result.run.history, "tank_sph_repairs"); }, true},
+      {"sph_excluded", "",
+       "SPH tank: particles removed from the liquid for a density out of the band (`sph.out_of_band: exclude`) up to "
+       "the run's last sample; 0 for other tanks",
+       [](const P& p) { return sph_count(p.result.run.history, "tank_sph_excluded"); }, true},
       {"wall_s", "s", "wall time of this frequency", [](const P& p) { return p.wall_s; }},
   };
   return t;
@@ -133,6 +138,14 @@ const Table<ForcedRow>& forced_table() {
       {"steps", "", "integrator steps (ODE tanks)", [](const R& r) { return double(r.result->stats.steps); }, true},
       {"rhs_evals", "", "right-hand-side evaluations (ODE tanks)",
        [](const R& r) { return double(r.result->stats.rhs_evals); }, true},
+      {"sph_repairs", "",
+       "SPH tank: particle densities repaired back into the band (`sph.out_of_band: repair`) up to the run's last "
+       "sample; 0 for other tanks",
+       [](const R& r) { return sph_count(r.result->history, "tank_sph_repairs"); }, true},
+      {"sph_excluded", "",
+       "SPH tank: particles removed from the liquid for a density out of the band (`sph.out_of_band: exclude`); 0 "
+       "for other tanks",
+       [](const R& r) { return sph_count(r.result->history, "tank_sph_excluded"); }, true},
       {"wall_s", "s", "wall time of this frequency", [](const R& r) { return r.wall_s; }},
   };
   return t;

@@ -153,3 +153,42 @@ TEST_CASE("sweep.csv reports the repairs of a run with forced repairs in sph_rep
           "sound_speed: 10, density: delta}");
   CHECK(sph_repairs(calm) == 0.0);
 }
+
+TEST_CASE("forced.csv reports the repairs and exclusions of an SPH rig run, 0 for a run without them",
+          "[sph][out_of_band][results]") {
+  auto column = [](const char* name, const slosh::ForcedRollResult& r) {
+    for (const auto& c : slosh::app::forced_table())
+      if (c.name == name) return c.value(slosh::app::ForcedRow{&r, 0.0, 0.0});
+    FAIL("forced.csv has no column " << name);
+    return -1.0;
+  };
+  auto run = [](const std::string& policy) {
+    // The case-1 tank at 100 particles with a density band (0.45 %) narrower
+    // than its hydrostatic range, as in the sweep test above; 2 periods.
+    SphTank tank(sphtest::settings_from_yaml(
+        "tank: {breadth: 0.1665, length: 1.0, depth: 0.056, height: 0.098, bottom_z: 0.0, sph: {particles: 100, "
+        "sound_speed: 10, density: delta" + policy + "}}\n"));
+    slosh::ForcedRollSettings s;
+    s.amplitude = 2.0 * M_PI / 180.0;
+    s.omega = 5.76;
+    s.periods = 2;
+    s.analysis_periods = 1;
+    s.steady = false;
+    return slosh::run_forced_roll(tank, s);
+  };
+  const slosh::ForcedRollResult repaired = run(", density_band: 0.0045, max_repairs_per_period: 100000000");
+  INFO("failure: " << repaired.failure);
+  const double repairs = repaired.history.column("tank_sph_repairs").back();
+  CHECK(repairs > 17);
+  CHECK(column("sph_repairs", repaired) == repairs);
+  CHECK(column("sph_excluded", repaired) == 0.0);
+  const slosh::ForcedRollResult excluded =
+      run(", density_band: 0.0045, out_of_band: exclude, max_repairs_per_period: 100000000");
+  const double gone = excluded.history.column("tank_sph_excluded").back();
+  CHECK(gone >= 1);
+  CHECK(column("sph_excluded", excluded) == gone);
+  CHECK(column("sph_repairs", excluded) == 0.0);
+  const slosh::ForcedRollResult calm = run("");
+  CHECK(column("sph_repairs", calm) == 0.0);
+  CHECK(column("sph_excluded", calm) == 0.0);
+}
