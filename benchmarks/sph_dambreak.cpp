@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
       const std::string k = argv[i], v = argv[i + 1];
       if (k == "--walls") {
         sph["walls"] = v;
-        if (v != "dynamic" && v != "mdbc") sph.remove("boundary_layers");
+        if (v != "dynamic" && v != "mdbc" && v != "adami") sph.remove("boundary_layers");
       } else if (k == "--spacing") {
         sph.remove("particles");
         sph["spacing"] = std::stod(v);

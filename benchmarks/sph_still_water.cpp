@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
       else if (k == "--interval") interval = std::stod(v);
       else if (k == "--walls") {
         sph["walls"] = v;
-        if (v != "dynamic" && v != "mdbc") sph.remove("boundary_layers");
+        if (v != "dynamic" && v != "mdbc" && v != "adami") sph.remove("boundary_layers");
       } else if (k == "--particles") {
         sph.remove("spacing");
         sph["particles"] = std::stoi(v);

@@ -8,6 +8,7 @@ add_library(solver
   GhostWalls.cpp
   Integrators.cpp
   ModifiedDynamicBoundary.cpp
+  GeneralizedWallBoundary.cpp
   ParticleSnapshots.cpp
   RepulsiveBoundaryParticles.cpp
   SphScene.cpp

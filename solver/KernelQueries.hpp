@@ -59,6 +59,17 @@ class KernelQueries {
   /// (nothing set).
   virtual int density_fit_at(const ParticleArrays& fluid, const CellList& cells, Vec2 point, Real& rho,
                              Vec2& grad) const = 0;
+
+  /// The pressure of a wall particle at rest at `point` by the generalized
+  /// wall boundary condition of Adami, Hu & Adams (2012, eq. 27): the
+  /// kernel-weighted fluid pressure continued to the point with the body
+  /// force f (tank frame: gravity and the fictitious accelerations there),
+  ///   p_w = (sum_f p_f W_wf + f . sum_f rho_f (r_w - r_f) W_wf) / sum_f W_wf,
+  /// over the fluid particles (cells: a grid on the fluid positions alone;
+  /// fluid_p by fluid index). Returns false where no fluid particle is near
+  /// (nothing set).
+  virtual bool wall_pressure_at(const ParticleArrays& fluid, const std::vector<Real>& fluid_p, const CellList& cells,
+                                Vec2 point, Vec2 f, Real& p) const = 0;
 };
 
 template <class Kernel>
@@ -212,6 +223,27 @@ class KernelQueriesOf final : public KernelQueries {
     rho_out = r0 / a00;
     grad = {0.0, 0.0};
     return 1;
+  }
+
+  bool wall_pressure_at(const ParticleArrays& fl, const std::vector<Real>& fp, const CellList& cells, Vec2 pt,
+                        Vec2 f, Real& p_out) const override {
+    const Real supp2 = kernel_.support() * kernel_.support();
+    int cy0, cy1, cz0, cz1;
+    cells.stencil(pt.y, pt.z, cy0, cy1, cz0, cz1);
+    const std::vector<std::size_t>& order = cells.order();
+    Real sw = 0, swp = 0, sry = 0, srz = 0;
+    for (int row = cz0; row <= cz1; ++row)
+      for (std::size_t k = cells.row_begin(cy0, row), e = cells.row_end(cy1, row); k < e; ++k) {
+        const std::size_t b = order[k];
+        const Real dy = pt.y - fl.y[b], dz = pt.z - fl.z[b];  // r_w - r_f
+        const Real d2 = dy * dy + dz * dz;
+        if (d2 >= supp2) continue;
+        const Real w = kernel_.W(std::sqrt(d2)), wr = w * fl.rho[b];
+        sw += w, swp += w * fp[b], sry += wr * dy, srz += wr * dz;
+      }
+    if (!(sw > 0.0)) return false;
+    p_out = (swp + f.y * sry + f.z * srz) / sw;
+    return true;
   }
 
   Real density_sum_at(const SourceParticles& src, const CellList& cells, Vec2 pt) const override {

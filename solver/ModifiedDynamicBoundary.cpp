@@ -74,9 +74,7 @@ void ModifiedDynamicBoundary::add_sources(const ParticleArrays& fluid, const std
                                           WallScratch& scratch) const {
   // A neighbour grid of the fluid alone, for the fits at the ghost nodes.
   CellList& cells = scratch.cells;
-  cells.configure(geo_.y_left - support_, geo_.y_right + support_, geo_.z_bottom - support_,
-                  geo_.z_roof + support_, support_);
-  cells.build(fluid.y.data(), fluid.z.data(), fluid.size());
+  fluid_grid(geo_, support_, fluid, cells);
   const Real rho0 = eos.rho0();
   for (std::size_t i = 0; i < y_.size(); ++i) {
     Real rho = rho0;

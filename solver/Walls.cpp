@@ -11,6 +11,7 @@ Variant<WallParams> ghost_walls_variant();
 Variant<WallParams> dynamic_boundary_particles_variant();
 Variant<WallParams> repulsive_boundary_particles_variant();
 Variant<WallParams> modified_dynamic_boundary_variant();
+Variant<WallParams> generalized_wall_boundary_variant();
 
 const VariantRegistry<WallParams>& wall_registry() {
   static const VariantRegistry<WallParams> r("SPH wall treatment", {
@@ -18,6 +19,7 @@ const VariantRegistry<WallParams>& wall_registry() {
                                                                        dynamic_boundary_particles_variant(),
                                                                        repulsive_boundary_particles_variant(),
                                                                        modified_dynamic_boundary_variant(),
+                                                                       generalized_wall_boundary_variant(),
                                                                    });
   return r;
 }
@@ -45,6 +47,11 @@ void wall_lattice(const TankGeometry& g, Real dx, int layers, std::vector<Real>&
         for (Real z : {g.z_bottom - off2, g.z_roof + off2}) ys.push_back(y), zs.push_back(z);
     }
   }
+}
+
+void fluid_grid(const TankGeometry& g, Real support, const ParticleArrays& fluid, CellList& cells) {
+  cells.configure(g.y_left - support, g.y_right + support, g.z_bottom - support, g.z_roof + support, support);
+  cells.build(fluid.y.data(), fluid.z.data(), fluid.size());
 }
 
 bool keep_inside(const TankGeometry& g, ParticleArrays& f, int threads) {

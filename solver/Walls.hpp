@@ -2,7 +2,8 @@
 // Solid-wall treatments of the closed rectangular tank (docs/sph.md "Walls
 // (option)"), chosen by name from wall_registry(). Each
 // treatment is one file (GhostWalls.cpp, DynamicBoundaryParticles.cpp,
-// RepulsiveBoundaryParticles.cpp) with its parameter struct, its reader and
+// RepulsiveBoundaryParticles.cpp, ModifiedDynamicBoundary.cpp,
+// GeneralizedWallBoundary.cpp) with its parameter struct, its reader and
 // the treatment itself, and one line in the registry (Walls.cpp). A
 // treatment is immutable once built: what evolves (the density of dynamic
 // boundary particles) is part of the system's state (SphState), passed in.
@@ -99,5 +100,10 @@ bool keep_inside(const TankGeometry& g, ParticleArrays& fluid, int threads);
 /// "Solid walls"). Appended to ys, zs in a fixed order (the order is part of
 /// the results: it fixes the summation order).
 void wall_lattice(const TankGeometry& g, Real dx, int layers, std::vector<Real>& ys, std::vector<Real>& zs);
+
+/// A neighbour grid of the fluid particles alone (cells of the kernel
+/// support over the tank and one support around it): the wall treatments
+/// that take their values from the fluid near each wall particle (mdbc, adami).
+void fluid_grid(const TankGeometry& g, Real support, const ParticleArrays& fluid, CellList& cells);
 
 }  // namespace slosh::sph

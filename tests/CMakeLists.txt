@@ -45,6 +45,7 @@ set(sph_tests
   sph/test_sph_state.cpp
   sph/test_sph_out_of_band.cpp
   sph/test_sph_mdbc.cpp
+  sph/test_sph_adami.cpp
   sph/test_sph_equilibrium.cpp
   sph/test_sph_dambreak.cpp
   sph/test_sph_corner.cpp

@@ -79,7 +79,7 @@ CornerRun release_from_corner(const std::string& walls, double v0) {
 }  // namespace
 
 TEST_CASE("SPH particle on both roof-corner planes keeps its density in band as the liquid leaves it", "[sph][corner]") {
-  for (const std::string walls : {"mdbc", "dynamic", "ghost"}) {
+  for (const std::string walls : {"mdbc", "adami", "dynamic", "ghost"}) {
     const CornerRun r = release_from_corner(walls, 1.0);
     INFO(walls << " walls: lowest density of the corner particle " << r.rho_min << " kg/m^3, it moved " << r.drop
                << " m from the roof, the block's centre fell " << r.block_drop << " m; " << r.failure);

@@ -143,7 +143,7 @@ StillWater still_water(const std::string& walls, double settling) {
 }  // namespace
 
 TEST_CASE("SPH still water with every wall kind keeps the bottom pressure at rho g h after the equilibrium start", "[sph][equilibrium]") {
-  for (const std::string walls : {"ghost", "dynamic", "mdbc", "repulsive"}) {
+  for (const std::string walls : {"ghost", "dynamic", "mdbc", "adami", "repulsive"}) {
     const StillWater w = still_water(walls, 0.3);
     INFO(walls << " walls: mean bottom pressure / rho g d " << w.p_mean << ", worst sample " << w.p_worst
                << ", max speed " << w.max_speed << " m/s (sqrt(g d) = 0.99 m/s), repairs " << w.repairs);

@@ -36,7 +36,7 @@ std::size_t nearest(const ParticleArrays& f, double y, double z) {
 // walls put it back inside, at its distance past the wall, with no velocity
 // into the wall, and leave every other particle alone.
 TEST_CASE("SPH walls of every kind send a particle carried past a wall back inside", "[sph][walls]") {
-  for (const std::string walls : {"ghost", "dynamic", "repulsive", "mdbc"}) {
+  for (const std::string walls : {"ghost", "dynamic", "repulsive", "mdbc", "adami"}) {
     SphSystem sys(small_tank(walls));
     const TankGeometry g = sys.geometry();
     ParticleArrays& f = sys.fluid();

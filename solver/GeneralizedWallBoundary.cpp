@@ -1,0 +1,82 @@
+// Generalized wall boundary condition of Adami, Hu & Adams (2012), scene name `adami`.
+
+#include "solver/Walls.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace slosh::sph {
+namespace {
+
+/// Generalized wall boundary condition (Adami, Hu & Adams 2012, J. Comput.
+/// Phys. 231, 7057-7075; docs/sph.md "Walls (option)"): rows of wall
+/// particles on the lattice outside each wall, fixed in the tank frame, as
+/// deep as the kernel support, the corners filled by the lattice (as mDBC).
+/// At every evaluation each wall particle w takes the pressure of the fluid
+/// around it continued to its own position with the body force there,
+///   p_w = (sum_f p_f W_wf + f(r_w) . sum_f rho_f (r_w - r_f) W_wf) / sum_f W_wf
+/// (their eq. 27, with g - a_w of a moving wall: in the tank frame the walls
+/// are at rest and f = gravity turned into the frame plus the fictitious
+/// accelerations at r_w, FrameState::field), never below 0 so that a wall
+/// never pulls, and the density of that pressure by the equation of state.
+/// A wall particle with no fluid near carries rho0 and p = 0. The wall
+/// particles enter the pair loop like ghosts (pressure and continuity for
+/// the fluid, at rest in the tank frame; free slip: the paper's no-slip
+/// velocity is not used, as the pair loop has no viscosity against walls)
+/// and carry no state of their own.
+class GeneralizedWallBoundary final : public Walls {
+ public:
+  GeneralizedWallBoundary(const WallContext& c, int layers);
+  std::string name() const override { return "adami"; }
+  void add_sources(const ParticleArrays& fluid, const std::vector<Real>& fluid_p, const ParticleArrays& boundary,
+                   const FrameState& frame, const TaitEquation& eos, SourceParticles& src,
+                   WallScratch& scratch) const override;
+
+ private:
+  TankGeometry geo_;
+  Real support_, mass_;
+  const KernelQueries* kernel_;
+  std::vector<Real> y_, z_;  // wall particles
+};
+
+/// Key `boundary_layers` (default: enough rows to cover the kernel support).
+struct AdamiParams final : WallParams {
+  int rows = 0;  ///< 0: ceil(support / dx)
+  std::string name() const override { return "adami"; }
+  int layers(const WallContext& c) const override {
+    return rows > 0 ? rows : std::max(1, static_cast<int>(std::ceil(c.support / c.dx - 1e-9)));
+  }
+  std::unique_ptr<Walls> make(const WallContext& c) const override {
+    return std::make_unique<GeneralizedWallBoundary>(c, layers(c));
+  }
+};
+
+GeneralizedWallBoundary::GeneralizedWallBoundary(const WallContext& c, int layers)
+    : geo_(c.geometry), support_(c.support), mass_(c.particle_mass), kernel_(c.kernel) {
+  wall_lattice(geo_, c.dx, layers, y_, z_);
+}
+
+void GeneralizedWallBoundary::add_sources(const ParticleArrays& fluid, const std::vector<Real>& fluid_p,
+                                          const ParticleArrays&, const FrameState& frame, const TaitEquation& eos,
+                                          SourceParticles& src, WallScratch& scratch) const {
+  CellList& cells = scratch.cells;
+  fluid_grid(geo_, support_, fluid, cells);
+  for (std::size_t i = 0; i < y_.size(); ++i) {
+    const Vec2 r{y_[i], z_[i]};
+    Real p = 0.0;
+    if (kernel_->wall_pressure_at(fluid, fluid_p, cells, r, frame.field(r), p)) p = std::max(0.0, p);
+    src.push(r.y, r.z, 0.0, 0.0, eos.density(p), p, mass_, SourceKind::Ghost, static_cast<std::uint32_t>(i));
+  }
+}
+
+}  // namespace
+
+Variant<WallParams> generalized_wall_boundary_variant() {
+  return {"adami", [](SceneSection& sph) -> std::shared_ptr<const WallParams> {
+            auto p = std::make_shared<AdamiParams>();
+            if (sph.has("boundary_layers")) p->rows = sph.integer("boundary_layers", Range::between(1, 8));
+            return p;
+          }};
+}
+
+}  // namespace slosh::sph
