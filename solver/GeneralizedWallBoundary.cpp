@@ -24,37 +24,14 @@ namespace {
 /// the fluid, at rest in the tank frame; free slip: the paper's no-slip
 /// velocity is not used, as the pair loop has no viscosity against walls)
 /// and carry no state of their own.
-class GeneralizedWallBoundary final : public Walls {
+class GeneralizedWallBoundary final : public LatticeWalls {
  public:
-  GeneralizedWallBoundary(const WallContext& c, int layers);
+  GeneralizedWallBoundary(const WallContext& c, int layers) : LatticeWalls(c, layers) {}
   std::string name() const override { return "adami"; }
   void add_sources(const ParticleArrays& fluid, const std::vector<Real>& fluid_p, const ParticleArrays& boundary,
                    const FrameState& frame, const TaitEquation& eos, SourceParticles& src,
                    WallScratch& scratch) const override;
-
- private:
-  TankGeometry geo_;
-  Real support_, mass_;
-  const KernelQueries* kernel_;
-  std::vector<Real> y_, z_;  // wall particles
 };
-
-/// Key `boundary_layers` (default: enough rows to cover the kernel support).
-struct AdamiParams final : WallParams {
-  int rows = 0;  ///< 0: ceil(support / dx)
-  std::string name() const override { return "adami"; }
-  int layers(const WallContext& c) const override {
-    return rows > 0 ? rows : std::max(1, static_cast<int>(std::ceil(c.support / c.dx - 1e-9)));
-  }
-  std::unique_ptr<Walls> make(const WallContext& c) const override {
-    return std::make_unique<GeneralizedWallBoundary>(c, layers(c));
-  }
-};
-
-GeneralizedWallBoundary::GeneralizedWallBoundary(const WallContext& c, int layers)
-    : geo_(c.geometry), support_(c.support), mass_(c.particle_mass), kernel_(c.kernel) {
-  wall_lattice(geo_, c.dx, layers, y_, z_);
-}
 
 void GeneralizedWallBoundary::add_sources(const ParticleArrays& fluid, const std::vector<Real>& fluid_p,
                                           const ParticleArrays&, const FrameState& frame, const TaitEquation& eos,
@@ -72,11 +49,9 @@ void GeneralizedWallBoundary::add_sources(const ParticleArrays& fluid, const std
 }  // namespace
 
 Variant<WallParams> generalized_wall_boundary_variant() {
-  return {"adami", [](SceneSection& sph) -> std::shared_ptr<const WallParams> {
-            auto p = std::make_shared<AdamiParams>();
-            if (sph.has("boundary_layers")) p->rows = sph.integer("boundary_layers", Range::between(1, 8));
-            return p;
-          }};
+  return lattice_walls_variant("adami", [](const WallContext& c, int layers) -> std::unique_ptr<Walls> {
+    return std::make_unique<GeneralizedWallBoundary>(c, layers);
+  });
 }
 
 }  // namespace slosh::sph

@@ -22,7 +22,7 @@ namespace {
 /// particles (pressure and continuity for the fluid, velocity zero: the
 /// walls are at rest in the tank frame; free slip, no viscosity) and carry no
 /// state of their own.
-class ModifiedDynamicBoundary final : public Walls {
+class ModifiedDynamicBoundary final : public LatticeWalls {
  public:
   ModifiedDynamicBoundary(const WallContext& c, int layers);
   std::string name() const override { return "mdbc"; }
@@ -31,32 +31,11 @@ class ModifiedDynamicBoundary final : public Walls {
                    WallScratch& scratch) const override;
 
  private:
-  TankGeometry geo_;
-  Real support_, mass_;
-  const KernelQueries* kernel_;
-  std::vector<Real> y_, z_;    // wall particles
-  std::vector<Real> gy_, gz_;  // their ghost nodes
+  std::vector<Real> gy_, gz_;  // the wall particles' ghost nodes
 };
 
-/// Key `boundary_layers` (default: enough rows to cover the kernel support).
-struct MdbcParams final : WallParams {
-  int rows = 0;  ///< 0: ceil(support / dx)
-  std::string name() const override { return "mdbc"; }
-  int layers(const WallContext& c) const override {
-    return rows > 0 ? rows : std::max(1, static_cast<int>(std::ceil(c.support / c.dx - 1e-9)));
-  }
-  std::unique_ptr<Walls> make(const WallContext& c) const override {
-    return std::make_unique<ModifiedDynamicBoundary>(c, layers(c));
-  }
-};
-
-ModifiedDynamicBoundary::ModifiedDynamicBoundary(const WallContext& c, int layers)
-    : geo_(c.geometry), support_(c.support), mass_(c.particle_mass), kernel_(c.kernel) {
+ModifiedDynamicBoundary::ModifiedDynamicBoundary(const WallContext& c, int layers) : LatticeWalls(c, layers) {
   const TankGeometry& g = geo_;
-  const Real dx = c.dx;
-  // The lattice outside the walls: rows along the bottom and the roof, columns
-  // along the sides, and the corner blocks between them.
-  wall_lattice(g, dx, layers, y_, z_);
   // Ghost nodes: each coordinate outside the tank mirrored across its wall
   // (both for a corner particle: a mirror through the corner point).
   for (std::size_t i = 0; i < y_.size(); ++i) {
@@ -90,11 +69,9 @@ void ModifiedDynamicBoundary::add_sources(const ParticleArrays& fluid, const std
 }  // namespace
 
 Variant<WallParams> modified_dynamic_boundary_variant() {
-  return {"mdbc", [](SceneSection& sph) -> std::shared_ptr<const WallParams> {
-            auto p = std::make_shared<MdbcParams>();
-            if (sph.has("boundary_layers")) p->rows = sph.integer("boundary_layers", Range::between(1, 8));
-            return p;
-          }};
+  return lattice_walls_variant("mdbc", [](const WallContext& c, int layers) -> std::unique_ptr<Walls> {
+    return std::make_unique<ModifiedDynamicBoundary>(c, layers);
+  });
 }
 
 }  // namespace slosh::sph

@@ -49,6 +49,30 @@ void wall_lattice(const TankGeometry& g, Real dx, int layers, std::vector<Real>&
   }
 }
 
+namespace {
+struct LatticeWallParams final : WallParams {
+  std::string kind;
+  int rows = 0;  ///< 0: ceil(support / dx)
+  std::function<std::unique_ptr<Walls>(const WallContext&, int)> build;
+  std::string name() const override { return kind; }
+  int layers(const WallContext& c) const override {
+    return rows > 0 ? rows : std::max(1, static_cast<int>(std::ceil(c.support / c.dx - 1e-9)));
+  }
+  std::unique_ptr<Walls> make(const WallContext& c) const override { return build(c, layers(c)); }
+};
+}  // namespace
+
+Variant<WallParams> lattice_walls_variant(const std::string& name,
+                                          std::function<std::unique_ptr<Walls>(const WallContext&, int)> build) {
+  return {name, [name, build](SceneSection& sph) -> std::shared_ptr<const WallParams> {
+            auto p = std::make_shared<LatticeWallParams>();
+            p->kind = name;
+            p->build = build;
+            if (sph.has("boundary_layers")) p->rows = sph.integer("boundary_layers", Range::between(1, 8));
+            return p;
+          }};
+}
+
 void fluid_grid(const TankGeometry& g, Real support, const ParticleArrays& fluid, CellList& cells) {
   cells.configure(g.y_left - support, g.y_right + support, g.z_bottom - support, g.z_roof + support, support);
   cells.build(fluid.y.data(), fluid.z.data(), fluid.size());

@@ -101,6 +101,28 @@ bool keep_inside(const TankGeometry& g, ParticleArrays& fluid, int threads);
 /// the results: it fixes the summation order).
 void wall_lattice(const TankGeometry& g, Real dx, int layers, std::vector<Real>& ys, std::vector<Real>& zs);
 
+/// Walls of fixed particles on the lattice outside every wall (wall_lattice),
+/// as many rows as cover the kernel support unless `boundary_layers` says
+/// otherwise, whose density and pressure come from the fluid at every
+/// evaluation, so that they carry no state of their own (mdbc, adami). What
+/// the treatments share: the lattice and what they are built from.
+class LatticeWalls : public Walls {
+ protected:
+  LatticeWalls(const WallContext& c, int layers)
+      : geo_(c.geometry), support_(c.support), mass_(c.particle_mass), kernel_(c.kernel) {
+    wall_lattice(geo_, c.dx, layers, y_, z_);
+  }
+  TankGeometry geo_;
+  Real support_, mass_;
+  const KernelQueries* kernel_;
+  std::vector<Real> y_, z_;  ///< the wall particles
+};
+
+/// The registry entry of a LatticeWalls treatment: scene name `name`, key
+/// `boundary_layers` (1-8; default ceil(support / dx)); build(c, layers) makes it.
+Variant<WallParams> lattice_walls_variant(
+    const std::string& name, std::function<std::unique_ptr<Walls>(const WallContext&, int layers)> build);
+
 /// A neighbour grid of the fluid particles alone (cells of the kernel
 /// support over the tank and one support around it): the wall treatments
 /// that take their values from the fluid near each wall particle (mdbc, adami).
