@@ -16,7 +16,7 @@
 # sweep.h5 / forced.h5 is the run's count; an aborted run is a row with
 # failed = 1 and its message.
 #
-# Robust settings (issue 16 item 5, the shipped scenes' defaults): mDBC walls,
+# Robust settings (issue 16 item 5, the shipped scenes' defaults): Adami walls,
 # Wendland kernel, delta-SPH 0.1, symplectic integrator with C_f = 0.2,
 # out-of-band repair, no XSPH, no tensile correction, no particle shifting
 # (docs/sph.md "Robust defaults": shifting moves the resonant answers). A job name ending in _study runs the *_study.yaml scene instead.

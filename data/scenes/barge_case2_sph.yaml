@@ -1,4 +1,4 @@
-# Issue 16's robust SPH settings (docs/sph.md "Robust defaults"): mDBC wall
+# Issue 16's robust SPH settings (docs/sph.md "Robust defaults"): Adami-Hu-Adams wall
 # particles, Wendland kernel, delta-SPH (delta = 0.1), out-of-band repair,
 # symplectic integrator (C_f = 0.2), no XSPH, no tensile correction, and no
 # particle shifting (it moves the resonant answers: docs/sph.md); the study's
@@ -29,7 +29,7 @@ tank:
     viscosity: artificial
     alpha: 0.01
     kernel: wendland
-    walls: mdbc
+    walls: adami   # mdbc is available; it rings in still water after ~20 s (docs/sph.md "Robust defaults")
     density: delta
     delta: 0.1
     shifting: none   # lind is available; off by default: docs/sph.md "Robust defaults"

@@ -55,7 +55,7 @@ TEST_CASE("Shipped case-2 and tank-B scenes run the robust settings and their st
                                  "tankB_lng_case3_sph", "tankB_lng_case4_sph"}) {
     INFO(base);
     const SphSettings robust = tank_of(base + ".yaml"), study = tank_of(base + "_study.yaml");
-    CHECK(robust.walls->name() == "mdbc");
+    CHECK(robust.walls->name() == "adami");  // mdbc rings in still water (docs/sph.md "Robust defaults")
     CHECK(robust.kernel == "wendland");
     CHECK(robust.density->make()->diffusion_delta() == 0.1);
     CHECK(robust.shifting->name() == "none");  // shifting moves the resonant answers (docs/sph.md "Robust defaults")

@@ -1,9 +1,9 @@
 # Issue 16: tank B case 1, wall-pressure statistics of cases 1A-1C
 # (T/T1 = 1.1, 1.0, 0.9) with the shipped robust settings
-# (data/scenes/tankB_lng_case1_sph.yaml: mDBC walls, Wendland kernel,
+# (data/scenes/tankB_lng_case1_sph.yaml: Adami walls, Wendland kernel,
 # delta-SPH 0.1, symplectic C_f = 0.2, repair, no tensile correction, no
 # XSPH, no shifting) at 1200 fluid particles (dx = 8.4 mm), beside the
-# study-settings runs tankB_case1_pressure_1200*.yaml: the same sensor of
+# study-settings runs tankB_case1_pressure_1200*.yaml and the mDBC run _mdbc.yaml: the same sensor of
 # 2.5 spacings (21 mm) at the still-water level on the left wall, the 5 ms
 # first-order transducer filter, and 31 periods per case (1 ramp period;
 # statistics over the 30 cycles after it; the experiment has about 90).
@@ -21,7 +21,7 @@ tank:
     viscosity: cleary
     kinematic_viscosity: 8.45e-05
     kernel: wendland
-    walls: mdbc
+    walls: adami
     density: delta
     delta: 0.1
     shifting: none
