@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
       else if (k == "--threads") root["tank"]["sph"]["threads"] = std::atoi(v.c_str());
       else if (k == "--walls") {
         root["tank"]["sph"]["walls"] = v;
-        if (v != "dynamic" && v != "mdbc" && v != "adami") root["tank"]["sph"].remove("boundary_layers");
+        if (v != "dynamic") root["tank"]["sph"].remove("boundary_layers");  // the peer scene's 1 row is for DBC; mdbc and adami take their own default
       } else if (k == "--density") {
         root["tank"]["sph"]["density"] = v;
         if (v != "delta") root["tank"]["sph"].remove("delta");
