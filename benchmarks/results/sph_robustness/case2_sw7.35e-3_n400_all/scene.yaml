@@ -12,7 +12,7 @@ tank:
     viscosity: artificial
     alpha: 0.01
     kernel: wendland
-    walls: mdbc
+    walls: adami
     density: delta
     delta: 0.1
     shifting: none
