@@ -59,7 +59,7 @@ TEST_CASE("SPH dam break surge front follows Koshizuka and Oka and stays behind 
   }
   REQUIRE(te.size() == 15u);
   const double g = 9.81, a = 1.0, H = 2.0;
-  for (const std::string walls : {"mdbc", "ghost"}) {
+  for (const std::string walls : {"adami", "mdbc", "ghost"}) {
     // dx = 5 cm (20 x 40 particles); the validation scene's other settings.
     SphTank tank(sphtest::settings_from_yaml(
         "tank: {breadth: 4.0, length: 1.0, height: 3.0,\n"
@@ -82,7 +82,7 @@ TEST_CASE("SPH dam break surge front follows Koshizuka and Oka and stays behind 
       INFO(walls << " walls, t = " << t << " s: front " << x << " m, measured " << xe[k] << " m, Ritter " << ritter
                  << " m");
       CHECK(x < ritter);
-      CHECK(std::abs(x / xe[k] - 1.0) < 0.2);  // measured at this resolution: within 13 % (mdbc), 17 % (ghost)
+      CHECK(std::abs(x / xe[k] - 1.0) < 0.2);  // measured at this resolution: within 12 % (adami), 13 % (mdbc), 17 % (ghost)
       CHECK(x >= x_prev - 2.0 * s.dx());        // the front advances
       x_prev = x;
     }
