@@ -154,7 +154,7 @@ TEST_CASE("sweep.csv reports the repairs of a run with forced repairs in sph_rep
   CHECK(sph_repairs(calm) == 0.0);
 }
 
-TEST_CASE("forced.csv reports the repairs and exclusions of an SPH rig run, 0 for a run without them",
+TEST_CASE("forced.csv reports the repairs and exclusions of an SPH rig run and 0 for a run without them",
           "[sph][out_of_band][results]") {
   auto column = [](const char* name, const slosh::ForcedRollResult& r) {
     for (const auto& c : slosh::app::forced_table())
