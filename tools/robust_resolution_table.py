@@ -11,16 +11,10 @@ previous label's roll, repairs and failed. A sweep without that frequency
 prints nothing for it. Every cell comes from the CSVs (docs/sph.md "Case-2
 sweeps with the shipped robust scenes").
 """
-import csv
 import math
 import sys
 
-METHOD = {"1": "S", "2": "X", "0": "L"}
-
-
-def read(path):
-    with open(path, newline="") as f:
-        return {round(float(r["omega"]), 6): r for r in csv.DictReader(l for l in f if not l.startswith("#"))}
+from robust_sweep_table import METHOD, read, reduction  # same folder: the sweep CSV reader and the reduction
 
 
 def main(argv):
@@ -40,7 +34,7 @@ def main(argv):
                 continue
             r = rows[w]
             s = float(r["roll_amplitude_deg"])
-            red = "" if math.isnan(s) else f"{100 * (1 - s / b):+.1f} %"
+            red = reduction(s, b)
             ch = "" if prev is None or math.isnan(s) else f"{100 * (s / prev - 1):+.1f} %"
             roll = "failed" if math.isnan(s) else f"{s:.4f} ({METHOD.get(r['steady_method'], '?')})"
             print(f"| {w:g} | {label} | {roll} | {red} | {ch} | {r.get('sph_repairs', '?')} | {r['failed']} |")
