@@ -22,6 +22,13 @@ double sph_count(const History& h, const char* channel) {
         if (std::isfinite(v)) n = std::max(n, v);
   return n;
 }
+// What sweep.csv and forced.csv say of those two counts.
+constexpr const char* kRepairsMeaning =
+    "SPH tank: particle densities repaired back into the band (`sph.out_of_band: repair`) up to the run's last "
+    "sample; 0 for other tanks";
+constexpr const char* kExcludedMeaning =
+    "SPH tank: particles removed from the liquid for a density out of the band (`sph.out_of_band: exclude`) up to "
+    "the run's last sample; 0 for other tanks";
 }  // namespace
 
 const Table<SweepPoint>& sweep_table() {
@@ -80,13 +87,9 @@ const Table<SweepPoint>& sweep_table() {
        [](const P& p) { return double(p.result.run.stats.error_test_failures); }, true},
       {"coupling_passes", "", "advances of a sub-stepped tank, repeated passes of iterated intervals included",
        [](const P& p) { return double(p.result.run.coupling_passes); }, true},
-      {"sph_repairs", "",
-       "SPH tank: particle densities repaired back into the band (`sph.out_of_band: repair`) up to the run's last "
-       "sample; 0 for other tanks",
+      {"sph_repairs", "", kRepairsMeaning,
        [](const P& p) { return sph_count(p.result.run.history, "tank_sph_repairs"); }, true},
-      {"sph_excluded", "",
-       "SPH tank: particles removed from the liquid for a density out of the band (`sph.out_of_band: exclude`) up to "
-       "the run's last sample; 0 for other tanks",
+      {"sph_excluded", "", kExcludedMeaning,
        [](const P& p) { return sph_count(p.result.run.history, "tank_sph_excluded"); }, true},
       {"wall_s", "s", "wall time of this frequency", [](const P& p) { return p.wall_s; }},
   };
@@ -138,13 +141,9 @@ const Table<ForcedRow>& forced_table() {
       {"steps", "", "integrator steps (ODE tanks)", [](const R& r) { return double(r.result->stats.steps); }, true},
       {"rhs_evals", "", "right-hand-side evaluations (ODE tanks)",
        [](const R& r) { return double(r.result->stats.rhs_evals); }, true},
-      {"sph_repairs", "",
-       "SPH tank: particle densities repaired back into the band (`sph.out_of_band: repair`) up to the run's last "
-       "sample; 0 for other tanks",
+      {"sph_repairs", "", kRepairsMeaning,
        [](const R& r) { return sph_count(r.result->history, "tank_sph_repairs"); }, true},
-      {"sph_excluded", "",
-       "SPH tank: particles removed from the liquid for a density out of the band (`sph.out_of_band: exclude`); 0 "
-       "for other tanks",
+      {"sph_excluded", "", kExcludedMeaning,
        [](const R& r) { return sph_count(r.result->history, "tank_sph_excluded"); }, true},
       {"wall_s", "s", "wall time of this frequency", [](const R& r) { return r.wall_s; }},
   };
