@@ -6,7 +6,8 @@
 // step counting once, as in the peer benchmark).
 //
 //   sph_throughput SCENE.yaml [--duration S] [--threads N] [--walls NAME] [--density NAME] [--particles N]
-//                  [--evaluations-only K]
+//                  [--skin DX] [--evaluations-only K]
+// --skin DX sets the scene's neighbour_skin (Verlet skin of the partner lists, in dx).
 // --evaluations-only K times K force evaluations of the initial state and
 // nothing else (a profiling aid for the pair loop; the state does not move).
 
@@ -37,7 +38,7 @@
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::cerr << "usage: sph_throughput SCENE.yaml [--duration S] [--threads N] [--walls NAME] [--density NAME]"
-                 " [--particles N] [--evaluations-only K]\n";
+                 " [--particles N] [--skin DX] [--evaluations-only K]\n";
     return 2;
   }
   try {
@@ -59,7 +60,9 @@ int main(int argc, char** argv) {
       } else if (k == "--particles") {
         root["tank"]["sph"].remove("spacing");
         root["tank"]["sph"]["particles"] = std::atoi(v.c_str());
-      } else throw std::runtime_error("unknown option " + k);
+      } else if (k == "--skin")
+        root["tank"]["sph"]["neighbour_skin"] = std::atof(v.c_str());
+      else throw std::runtime_error("unknown option " + k);
     }
     std::optional<slosh::bench::RigSphScene> rig = slosh::bench::read_rig_sph_scene(root, path);
     if (!rig) return 2;

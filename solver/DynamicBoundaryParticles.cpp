@@ -22,7 +22,7 @@ class DynamicBoundaryParticles final : public Walls {
   ParticleArrays initial_boundary() const override;
   void add_sources(const ParticleArrays& fluid, const std::vector<Real>& fluid_p, const ParticleArrays& boundary,
                    const FrameState& frame, const TaitEquation& eos, SourceParticles& src,
-                   WallScratch& scratch) const override;
+                   WallScratch& scratch, WallImages& images) const override;
   void constrain_boundary(ParticleArrays& boundary, const TaitEquation& eos) const override;
 
  private:
@@ -63,7 +63,7 @@ ParticleArrays DynamicBoundaryParticles::initial_boundary() const {
 
 void DynamicBoundaryParticles::add_sources(const ParticleArrays&, const std::vector<Real>&, const ParticleArrays& b,
                                            const FrameState&, const TaitEquation& eos, SourceParticles& src,
-                                           WallScratch&) const {
+                                           WallScratch&, WallImages&) const {
   for (std::size_t i = 0; i < b.size(); ++i)
     src.push(b.y[i], b.z[i], 0.0, 0.0, b.rho[i], eos.pressure(b.rho[i]), b.mass, SourceKind::Boundary,
              static_cast<std::uint32_t>(i));

@@ -53,6 +53,8 @@ class ForceLoop final : public ForceModel {
     const PairSettings& s;
     std::size_t n;                  // sources
     bool reuse;                     // run over the kept partner lists
+    const Real* search_y;           // where to search (the sources at the last cell sort)
+    const Real* search_z;
     const std::size_t* band_begin;  // first source of each band, and n
     PairSums* acc;                  // [0, n) own sums, [n, 2n) halos
     Vec2* ax;                       // XSPH sums, or null
@@ -68,14 +70,14 @@ class ForceLoop final : public ForceModel {
   Real W(Real r) const override { return kernel_.W(r); }
 
   void evaluate(const SourceParticles& src, const CellList& cells, const PairSettings& s,
-                ParticleRates& rates, BoundaryRates& brates, bool same_positions,
+                ParticleRates& rates, BoundaryRates& brates, const PartnerSearch& search,
                 PairLoopScratch& scratch) const override {
     const std::size_t n = src.size();
     PairLoopScratch::Accumulator& acc = scratch.acc;
-    // The partner lists of the last call still hold when the sources have not
-    // moved (the corrector of the predictor-corrector scheme): reuse them and
-    // skip the neighbour search.
-    const bool reuse = same_positions && scratch.lists_n == n;
+    // The partner lists of the last call still hold (the caller says so:
+    // the sources unmoved, or within the Verlet skin): reuse them and skip
+    // the neighbour search.
+    const bool reuse = search.reuse && scratch.lists_n == n;
     const bool xsph = s.xsph;
     const SourceKind* KIND = src.kind.data();
 
@@ -110,7 +112,8 @@ class ForceLoop final : public ForceModel {
     // fluid particle, so each band keeps its own maximum (a max is exact and
     // order-free: the same result for any band split or thread count).
     Real band_sigma[kBlocks] = {};
-    const Sweep c{src, cells, s, n, reuse, band_begin, ACC, AX, scratch.lists};
+    const Sweep c{src, cells, s, n, reuse, search.y ? search.y : src.y.data(), search.z ? search.z : src.z.data(),
+                  band_begin, ACC, AX, scratch.lists};
     // The threads' shares, by the work of each band: its sources and, where
     // the last evaluation had the same bands, its pairs then (the pairs
     // vary tenfold between a band of ghosts and one of liquid).
@@ -188,6 +191,9 @@ class ForceLoop final : public ForceModel {
     const PairSettings& s = c.s;
     const Real inv_wdx = 1.0 / kernel_.W(s.dx);
     const Real eta2 = 0.01 * s.h * s.h;
+    // Pairs of the lists beyond the support (within the Verlet skin) add
+    // exact zeros (F = W = 0 there) but must not count for the Courant limit.
+    const Real supp2 = kernel_.support() * kernel_.support();
     const Real diff_k = 2.0 * s.delta * s.h * s.sound_speed;
     // rho^H_a - rho^H_b = (rho0 / c_s^2) g . r_ab: the hydrostatic density difference (linearised EOS).
     const Real hgy = s.rho0 / (s.sound_speed * s.sound_speed) * s.g.y;
@@ -249,7 +255,7 @@ class ForceLoop final : public ForceModel {
         const Real rhoa = qrho[k], rhob = RHO[b], pa = qpor[k], pb = POR[b];
         const Real inv_r2e = 1.0 / (r2 + eta2);
         const Real cont = m * vr * F;  // continuity: drho_a += m_b v_ab.r_ab F, drho_b likewise
-        psig[k] = std::abs(vr) * inv_r2e;
+        psig[k] = r2 < supp2 ? std::abs(vr) * inv_r2e : 0.0;
         Real pterm = pa + pb + visc_.Pi(vr, inv_r2e, rhoa, rhob);
         Real w = 0;
         if constexpr (kW) {
@@ -363,7 +369,7 @@ class ForceLoop final : public ForceModel {
         const Real vr = dvy * dy + dvz * dz;
         const Real mb = M[b];
         const Real cont = vr * F;
-        const Real sg = std::abs(vr) / (r2 + eta2);
+        const Real sg = r2 < supp2 ? std::abs(vr) / (r2 + eta2) : 0.0;
         sig = sg > sig ? sg : sig;
         const bool boundary_partner = (fa ? kb : ka) == SourceKind::Boundary;
         Real pterm = pa + POR[b];
@@ -390,7 +396,8 @@ class ForceLoop final : public ForceModel {
   }
 
   // The neighbour search of one band: for each source a of the band, its
-  // partners b > a within the support, in cell order: fluid partners of a
+  // partners b > a within the search radius (the support plus the Verlet
+  // skin) at the search positions, in cell order: fluid partners of a
   // fluid particle to L.fluid, the mixed fluid-wall pairs to L.wall
   // (wall-wall pairs do nothing and are dropped). Two lists so that the
   // fluid-fluid pass has no branch on the particle kinds.
@@ -398,9 +405,10 @@ class ForceLoop final : public ForceModel {
   __attribute__((always_inline)) inline void search_band(const Sweep& c, int blk) const {
     const SourceParticles& src = c.src;
     const CellList& cells = c.cells;
-    const Real supp2 = kernel_.support() * kernel_.support();
-    const Real* Y = src.y.data();
-    const Real* Z = src.z.data();
+    const Real radius = search_radius(c.s);
+    const Real supp2 = radius * radius;
+    const Real* Y = c.search_y;
+    const Real* Z = c.search_z;
     const SourceKind* KIND = src.kind.data();
     const std::size_t a0 = c.band_begin[blk], a1 = c.band_begin[blk + 1];
     PartnerLists& L = c.lists[blk];
@@ -448,6 +456,7 @@ class ForceLoop final : public ForceModel {
     L.fluid_begin[a1 - a0] = static_cast<std::uint32_t>(L.fluid.size());
     L.wall_begin[a1 - a0] = static_cast<std::uint32_t>(L.wall.size());
   }
+  Real search_radius(const PairSettings& s) const { return std::max(s.search_radius, kernel_.support()); }
   Real sweep_band(const Sweep& c, int blk) const { return sweep_band_impl<false>(c, blk); }
 #ifdef SLOSH_SPH_AVX2
   // The same band compiled for AVX2 and FMA (four pairs per instruction,

@@ -34,7 +34,20 @@ struct PairSettings {
   TensileForm tensile_form = TensileForm::Monaghan;
   Real delta = 0.0;             ///< Fourtakas density diffusion coefficient; 0 = off
   Vec2 g{0.0, -9.81};           ///< m/s^2, gravity in the tank frame (hydrostatic part of delta-SPH)
+  Real search_radius = 0.0;     ///< m, radius of the partner lists: the kernel's support plus the Verlet skin (0: the support)
   int threads = 1;
+};
+
+/// Where the pair loop's partners come from in one evaluation (docs/sph.md
+/// "Performance and determinism", Verlet lists). The lists hold every pair
+/// within PairSettings::search_radius of the positions the sources had at
+/// the last cell sort; while no source has moved by more than half the skin
+/// since, they hold every pair within the kernel's support now, and the
+/// pairs beyond it add exact zeros.
+struct PartnerSearch {
+  bool reuse = false;             ///< the scratch's lists are those of these sources: no search
+  const Real* y = nullptr;        ///< m, where to search (sorted order): the sources at the last cell sort
+  const Real* z = nullptr;
 };
 
 /// Per-boundary-particle rates (dynamic boundary particles integrate density).
@@ -123,13 +136,12 @@ class ForceModel {
 
   /// Pair sums over the cell-sorted sources: for every fluid source fills
   /// fy, fz (pair forces per unit mass), drho, uy/uz (XSPH correction only:
-  /// the caller adds v) of `rates`, indexed by fluid index, and rates.sigma_max;
-  /// for every boundary source fills brates.drho. same_positions: the sources
-  /// are, in the same order, where they were at the previous call with this
-  /// scratch (only their velocities, densities and pressures changed), so the
-  /// neighbours found then may be reused.
+  /// the caller adds v) of `rates`, indexed by fluid index, and rates.sigma_max
+  /// (over the pairs within the support); for every boundary source fills
+  /// brates.drho. `search`: search the partners anew (at search.y, z with
+  /// `cells`, within s.search_radius), or reuse the scratch's lists.
   virtual void evaluate(const SourceParticles& sorted, const CellList& cells, const PairSettings& s,
-                        ParticleRates& rates, BoundaryRates& brates, bool same_positions,
+                        ParticleRates& rates, BoundaryRates& brates, const PartnerSearch& search,
                         PairLoopScratch& scratch) const = 0;
 };
 

@@ -30,12 +30,12 @@ class GeneralizedWallBoundary final : public LatticeWalls {
   std::string name() const override { return "adami"; }
   void add_sources(const ParticleArrays& fluid, const std::vector<Real>& fluid_p, const ParticleArrays& boundary,
                    const FrameState& frame, const TaitEquation& eos, SourceParticles& src,
-                   WallScratch& scratch) const override;
+                   WallScratch& scratch, WallImages& images) const override;
 };
 
 void GeneralizedWallBoundary::add_sources(const ParticleArrays& fluid, const std::vector<Real>& fluid_p,
                                           const ParticleArrays&, const FrameState& frame, const TaitEquation& eos,
-                                          SourceParticles& src, WallScratch& scratch) const {
+                                          SourceParticles& src, WallScratch& scratch, WallImages&) const {
   CellList& cells = scratch.cells;
   fluid_grid(geo_, support_, fluid, cells);
   for (std::size_t i = 0; i < y_.size(); ++i) {

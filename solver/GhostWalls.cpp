@@ -2,6 +2,9 @@
 
 #include "solver/Walls.hpp"
 
+#include <algorithm>
+#include <stdexcept>
+
 namespace slosh::sph {
 namespace {
 
@@ -18,10 +21,11 @@ class GhostWalls final : public Walls {
   std::string name() const override { return "ghost"; }
   void add_sources(const ParticleArrays& fluid, const std::vector<Real>& fluid_p, const ParticleArrays& boundary,
                    const FrameState& frame, const TaitEquation& eos, SourceParticles& src,
-                   WallScratch& scratch) const override;
+                   WallScratch& scratch, WallImages& images) const override;
   void constrain(ParticleArrays& fluid) const override;
 
  private:
+  static constexpr unsigned kLeft = 1, kRight = 2, kBottom = 4, kRoof = 8;  // WallImages::chosen: i << 4 | walls
   TankGeometry geo_;
   Real support_, dx_;
 };
@@ -36,7 +40,7 @@ struct GhostWallParams final : WallParams {
 
 void GhostWalls::add_sources(const ParticleArrays& fluid, const std::vector<Real>& fluid_p, const ParticleArrays&,
                              const FrameState& frame, const TaitEquation& eos, SourceParticles& src,
-                             WallScratch&) const {
+                             WallScratch&, WallImages& images) const {
   const Real rho0 = eos.rho0();
   const Real m = fluid.mass;
   auto push_ghost = [&](std::size_t i, Real yg, Real zg, Real vyg, Real vzg) {
@@ -45,19 +49,39 @@ void GhostWalls::add_sources(const ParticleArrays& fluid, const std::vector<Real
     const Real p = fluid_p[i] + rho0 * dot(frame.field(wall), rg - r);
     src.push(yg, zg, vyg, vzg, eos.density(p), p, m, SourceKind::Ghost, static_cast<std::uint32_t>(i));
   };
-  for (std::size_t i = 0; i < fluid.size(); ++i) {
+  // The images of particle i across the walls of `walls` (bits: left,
+  // right, bottom, roof): the side images, then the corner images.
+  auto mirror = [&](std::size_t i, unsigned walls) {
     const Real y = fluid.y[i], z = fluid.z[i], vy = fluid.vy[i], vz = fluid.vz[i];
-    // Mirror positions across the walls within reach (NaN when out of reach).
     Real ym[2], zm[2];
     int ny = 0, nz = 0;
-    if (y - geo_.y_left < support_) ym[ny++] = 2.0 * geo_.y_left - y;
-    if (geo_.y_right - y < support_) ym[ny++] = 2.0 * geo_.y_right - y;
-    if (z - geo_.z_bottom < support_) zm[nz++] = 2.0 * geo_.z_bottom - z;
-    if (geo_.z_roof - z < support_) zm[nz++] = 2.0 * geo_.z_roof - z;
+    if (walls & kLeft) ym[ny++] = 2.0 * geo_.y_left - y;
+    if (walls & kRight) ym[ny++] = 2.0 * geo_.y_right - y;
+    if (walls & kBottom) zm[nz++] = 2.0 * geo_.z_bottom - z;
+    if (walls & kRoof) zm[nz++] = 2.0 * geo_.z_roof - z;
     for (int a = 0; a < ny; ++a) push_ghost(i, ym[a], z, -vy, vz);
     for (int b = 0; b < nz; ++b) push_ghost(i, y, zm[b], vy, -vz);
     for (int a = 0; a < ny; ++a)
       for (int b = 0; b < nz; ++b) push_ghost(i, ym[a], zm[b], -vy, -vz);  // corner image
+  };
+  std::vector<std::uint32_t>& chosen = images.chosen;
+  if (images.choose) {
+    // Every particle within the reach of a wall (the support, plus the
+    // Verlet skin: a particle that comes within the support before the next
+    // sort is mirrored already), in fluid order.
+    const Real reach = std::max(images.reach, support_);
+    chosen.clear();
+    for (std::size_t i = 0; i < fluid.size(); ++i) {
+      const Real y = fluid.y[i], z = fluid.z[i];
+      const unsigned walls = (y - geo_.y_left < reach ? kLeft : 0u) | (geo_.y_right - y < reach ? kRight : 0u) |
+                             (z - geo_.z_bottom < reach ? kBottom : 0u) | (geo_.z_roof - z < reach ? kRoof : 0u);
+      if (walls) chosen.push_back(static_cast<std::uint32_t>(i) << 4 | walls);
+    }
+  }
+  for (const std::uint32_t c : chosen) {
+    const std::size_t i = c >> 4;
+    if (i >= fluid.size()) throw std::logic_error("ghost walls: an image of a particle that is not there");
+    mirror(i, c & 0xfu);
   }
 }
 

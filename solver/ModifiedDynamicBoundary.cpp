@@ -28,7 +28,7 @@ class ModifiedDynamicBoundary final : public LatticeWalls {
   std::string name() const override { return "mdbc"; }
   void add_sources(const ParticleArrays& fluid, const std::vector<Real>& fluid_p, const ParticleArrays& boundary,
                    const FrameState& frame, const TaitEquation& eos, SourceParticles& src,
-                   WallScratch& scratch) const override;
+                   WallScratch& scratch, WallImages& images) const override;
 
  private:
   std::vector<Real> gy_, gz_;  // the wall particles' ghost nodes
@@ -50,7 +50,7 @@ ModifiedDynamicBoundary::ModifiedDynamicBoundary(const WallContext& c, int layer
 
 void ModifiedDynamicBoundary::add_sources(const ParticleArrays& fluid, const std::vector<Real>&, const ParticleArrays&,
                                           const FrameState&, const TaitEquation& eos, SourceParticles& src,
-                                          WallScratch& scratch) const {
+                                          WallScratch& scratch, WallImages&) const {
   // A neighbour grid of the fluid alone, for the fits at the ghost nodes.
   CellList& cells = scratch.cells;
   fluid_grid(geo_, support_, fluid, cells);

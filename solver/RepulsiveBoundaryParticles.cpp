@@ -20,7 +20,7 @@ class RepulsiveBoundaryParticles final : public Walls {
   RepulsiveBoundaryParticles(TankGeometry g, Real h, Real dx, Real sound_speed);
   std::string name() const override { return "repulsive"; }
   void add_sources(const ParticleArrays&, const std::vector<Real>&, const ParticleArrays&, const FrameState&,
-                   const TaitEquation&, SourceParticles&, WallScratch&) const override {}
+                   const TaitEquation&, SourceParticles&, WallScratch&, WallImages&) const override {}
   void add_wall_forces(const ParticleArrays& fluid, ParticleRates& rates, int threads) const override;
 
  private:

@@ -7,6 +7,7 @@
 #include "solver/TensileCorrection.hpp"
 #include "solver/Types.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -29,6 +30,12 @@ struct SourceParticles {
     for (auto* v : {&y, &z, &vy, &vz, &rho, &p, &p_over_rho2, &inv_rho, &tensile, &m}) v->clear();
     kind.clear();
     index.clear();
+  }
+  /// Keeps the first n sources.
+  void truncate(std::size_t n) {
+    for (auto* v : {&y, &z, &vy, &vz, &rho, &p, &p_over_rho2, &inv_rho, &tensile, &m}) v->resize(std::min(n, v->size()));
+    kind.resize(std::min(n, kind.size()));
+    index.resize(std::min(n, index.size()));
   }
   void reserve(std::size_t n) {
     for (auto* v : {&y, &z, &vy, &vz, &rho, &p, &p_over_rho2, &inv_rho, &tensile, &m}) v->reserve(n);

@@ -96,6 +96,7 @@ sph::SphTankSettings read_sph_tank_settings(SceneSection& tank, const ShipSite& 
   const std::string mm = p.choice("moment_method", {"kinematic", "force"}, "kinematic");
   out.moment_method = mm == "force" ? sph::MomentMethod::Force : sph::MomentMethod::Kinematic;
   s.resort_interval = p.integer("resort_interval", 50, Range::between(0, 1000000));
+  s.neighbour_skin = p.number("neighbour_skin", 0.2, Range::between(0.0, 2.0), "dx");
   s.density_band = p.number("density_band", 0.3, Range{0.0, 1.0, true, false}, "-");
   s.out_of_band = sph::out_of_band_registry().read(p, "out_of_band", "repair");
   if (s.initial_liquid.given() && p.has("initial_wave"))

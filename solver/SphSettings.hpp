@@ -64,6 +64,7 @@ struct SphSettings {
   // Run control
   int threads = 1;
   int resort_interval = 50;                  ///< steps between re-sorting the fluid arrays by cell
+  Real neighbour_skin = 0.2;                 ///< dx, Verlet skin of the partner lists (0: searched at every move)
   Real density_band = 0.3;                   ///< allowed |rho/rho0 - 1| (the peer code drops particles outside 700-1300 kg/m^3)
   std::shared_ptr<const OutOfBandParams> out_of_band;  ///< what happens beyond the band; null: repair
   Real initial_wave = 0.0;                   ///< m, amplitude a of a free mode-1 standing wave, flat at t = 0

@@ -117,9 +117,13 @@ SphSystem::SphSystem(const SphSettings& s)
   pair_.delta = density_->diffusion_delta();
   pair_.threads = std::max(1, s.threads);
 
-  const Real margin = force_->support() + (set_.walls->layers(wall_context) + 1) * dx_;
+  // The partner lists reach the support plus the Verlet skin (docs/sph.md
+  // "Performance and determinism"), and so do the cells of the last sort.
+  skin_ = std::max(0.0, s.neighbour_skin) * dx_;
+  pair_.search_radius = force_->support() + skin_;
+  const Real margin = pair_.search_radius + (set_.walls->layers(wall_context) + 1) * dx_;
   state_.last.cells.configure(geo_.y_left - margin, geo_.y_right + margin, geo_.z_bottom - margin,
-                              geo_.z_roof + margin, force_->support());
+                              geo_.z_roof + margin, pair_.search_radius);
   scratch_.sort_cells.configure(geo_.y_left - margin, geo_.y_right + margin, geo_.z_bottom - margin,
                                 geo_.z_roof + margin, force_->support());
   state_.last.rates.resize(n);
@@ -166,8 +170,7 @@ bool SphSystem::constrain() {
   const bool moved = keep_inside(geo_, state_.fluid, pair_.threads);
   walls_->constrain(state_.fluid);
   walls_->constrain_boundary(state_.boundary, eos_);
-  if (moved) scratch_.lists_valid = false;
-  return moved;
+  return moved;  // (the next evaluation checks the moves against the skin)
 }
 
 void SphSystem::step(Real dt) {
@@ -204,22 +207,45 @@ void SphSystem::evaluate_at(Real t, bool positions_moved) {
   src.clear();
   src.append_fluid(fluid.size(), fluid.y.data(), fluid.z.data(), fluid.vy.data(), fluid.vz.data(),
                    fluid.rho.data(), p.data(), fluid.mass);
-  walls_->add_sources(fluid, p, state_.boundary, ev.frame, eos_, src, scratch_.walls);
-  // Where the integrator says the particles did not move (between the
-  // predictor and the corrector), keep the cell order and let the pair loop
-  // reuse its neighbour lists.
-  const bool same_positions = !positions_moved && scratch_.lists_valid && src.size() == ev.cells.order().size();
-  if (!same_positions) {
-    ev.cells.build(src.y.data(), src.z.data(), src.size());
-    scratch_.lists_valid = true;
-    ++state_.searches;
+  // Between sorts the walls mirror the particles they chose at the last sort
+  // (without a skin every move is a sort).
+  ev.images.choose = !ev.cells_current || (positions_moved && skin_ <= 0.0);
+  ev.images.reach = pair_.search_radius;
+  walls_->add_sources(fluid, p, state_.boundary, ev.frame, eos_, src, scratch_.walls, ev.images);
+  // Verlet lists (docs/sph.md "Performance and determinism"): the cell order
+  // and partner lists of the last sort are kept while the sources are those
+  // of that sort and no source has moved since by more than half the skin
+  // (then every pair within the support is on the lists; the ghost walls
+  // mirror the same particles until the next sort), or, without a skin,
+  // while the integrator says the particles did not move (between the
+  // predictor and the corrector). Otherwise the sources are sorted anew.
+  const bool same_sources = ev.cells_current && src.size() == ev.cells.order().size();
+  bool keep = same_sources && !positions_moved;
+  if (same_sources && positions_moved && skin_ > 0.0) keep = within_skin(src);
+  if (!keep && !ev.images.choose) {
+    // A sort: the walls choose their images at these positions.
+    src.truncate(fluid.size());
+    ev.images.choose = true;
+    walls_->add_sources(fluid, p, state_.boundary, ev.frame, eos_, src, scratch_.walls, ev.images);
   }
+  if (!keep) ev.cells.build(src.y.data(), src.z.data(), src.size());
   ev.sorted.gather(src, ev.cells.order(), set_.tensile.form, set_.tensile.particle_coefficient(), threads);
+  if (!keep) {
+    ev.search_y = ev.sorted.y;
+    ev.search_z = ev.sorted.z;
+    ev.cells_current = true;
+    scratch_.lists_valid = false;
+  }
+  // Lists that a restore dropped are searched again at the sort's positions
+  // with its cells: the same lists, so a restored run goes on bit for bit.
+  const PartnerSearch search{scratch_.lists_valid, ev.search_y.data(), ev.search_z.data()};
+  if (!search.reuse) ++state_.searches;
 
   PairSettings ps = pair_;
   ps.g = ev.frame.g;
   ParticleRates& rates = ev.rates;
-  force_->evaluate(ev.sorted, ev.cells, ps, rates, ev.brates, same_positions, scratch_.pair);
+  force_->evaluate(ev.sorted, ev.cells, ps, rates, ev.brates, search, scratch_.pair);
+  scratch_.lists_valid = true;
   walls_->add_wall_forces(fluid, rates, threads);
 
   // Body forces of the tank frame; the moving velocity (v, or v plus the XSPH correction).
@@ -233,6 +259,25 @@ void SphSystem::evaluate_at(Real t, bool positions_moved) {
     rates.uz[i] += fluid.vz[i];
   }
   ++state_.evaluations;
+}
+
+// Whether every source is within half the skin of where the last cell sort
+// put it (the sources in that sort's order). A NaN position counts as far.
+bool SphSystem::within_skin(const SourceParticles& src) const {
+  const SphEvaluation& ev = state_.last;
+  const std::size_t* order = ev.cells.order().data();
+  const Real* sy = ev.search_y.data();
+  const Real* sz = ev.search_z.data();
+  const Real lim2 = 0.25 * skin_ * skin_;
+  const long n = static_cast<long>(src.size());
+  int far = 0;  // a max is order-free: the same answer for any thread count
+#pragma omp parallel for schedule(static) num_threads(pair_.threads) reduction(max : far)
+  for (long k = 0; k < n; ++k) {
+    const std::size_t i = order[k];
+    const Real dy = src.y[i] - sy[k], dz = src.z[i] - sz[k];
+    if (!(dy * dy + dz * dz <= lim2)) far = 1;
+  }
+  return far == 0;
 }
 
 Real SphSystem::stable_dt() const {
@@ -281,7 +326,7 @@ void SphSystem::resort_by_cell() {
   for (auto* v : {&fluid.y, &fluid.z, &fluid.vy, &fluid.vz, &fluid.rho, &state_.last.p, &rates.ay, &rates.az,
                   &rates.fy, &rates.fz, &rates.drho, &rates.uy, &rates.uz})
     apply(*v);
-  scratch_.lists_valid = false;  // the fluid's indices changed
+  state_.last.cells_current = false;  // the fluid's indices changed
 }
 
 LiquidMeasures SphSystem::measure() const {
@@ -422,7 +467,7 @@ void SphSystem::treat_out_of_band() {
         if (!drop[i]) (*v)[k++] = (*v)[i];
       v->resize(k);
     }
-    scratch_.lists_valid = false;  // the fluid's indices changed
+    state_.last.cells_current = false;  // the fluid's indices changed
   }
   // The next step starts from the rates of the changed state.
   if (repaired || !drop.empty()) evaluate_at(state_.t, !drop.empty());

@@ -51,7 +51,14 @@ struct SphEvaluation {
   BoundaryRates brates;      ///< by boundary index
   std::vector<Real> p;       ///< Pa, fluid pressure by fluid index
   SourceParticles sorted;    ///< fluid and wall sources in cell order
-  CellList cells;            ///< the neighbour grid of `sorted`
+  CellList cells;            ///< the neighbour grid of `sorted`, as sorted at the last cell sort
+  /// m, the sources' positions at the last cell sort (sorted order): the
+  /// partner lists hold every pair within the search radius there (Verlet lists).
+  std::vector<Real> search_y, search_z;
+  WallImages images;         ///< the wall images chosen at the last cell sort (ghost walls)
+  /// `cells` and the search positions belong to the current numbering of the
+  /// sources (false after a re-sort, an exclusion or writable access to the fluid).
+  bool cells_current = false;
 };
 
 /// Everything of the system that evolves. A plain copyable value: a copy
@@ -105,6 +112,7 @@ class SphSystem {
   /// Writable access (tests, set-up): the neighbour lists are searched afresh at the next evaluation.
   ParticleArrays& fluid() {
     scratch_.lists_valid = false;
+    state_.last.cells_current = false;
     return state_.fluid;
   }
   const ParticleArrays& fluid() const { return state_.fluid; }
@@ -122,7 +130,8 @@ class SphSystem {
   Real time() const { return state_.t; }
   long steps() const { return state_.steps; }
   std::int64_t evaluations() const { return state_.evaluations; }
-  /// Evaluations that searched for neighbours (the others reused the last search: particles unmoved).
+  /// Evaluations that searched for neighbours (the others reused the last
+  /// search: particles unmoved, or all within the Verlet skin).
   std::int64_t neighbour_searches() const { return state_.searches; }
   const FrameState& frame() const { return state_.last.frame; }
   const ForceModel& force_model() const { return *force_; }
@@ -195,8 +204,10 @@ class SphSystem {
  private:
   /// One integrator step of dt from the current time.
   void step(Real dt);
-  /// The evaluation; positions_moved: they changed since the last evaluation (search again).
+  /// The evaluation; positions_moved: they changed since the last evaluation
+  /// (search again, unless every source is still within the Verlet skin).
   void evaluate_at(Real t, bool positions_moved);
+  bool within_skin(const SourceParticles& src) const;
   void finish_step();
   void resort_by_cell();
   /// Repairs or excludes the particles with a density outside the band
@@ -210,6 +221,7 @@ class SphSystem {
   TankGeometry geo_;
   TaitEquation eos_;
   Real dx_ = 0, h_ = 0;
+  Real skin_ = 0;      // m, Verlet skin of the partner lists (settings' neighbour_skin dx)
   std::unique_ptr<ForceModel> force_;
   std::unique_ptr<KernelQueries> queries_;
   std::unique_ptr<Walls> walls_;

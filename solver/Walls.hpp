@@ -40,6 +40,19 @@ struct WallContext {
   std::function<Real(Real y, Real z)> rest_density;
 };
 
+/// The wall images (ghost mirrors) chosen at the last cell sort, part of the
+/// system's state (SphEvaluation): between sorts a treatment whose sources
+/// follow the fluid mirrors the same particles across the same walls in the
+/// same order, so that the sources keep their numbering and the partner
+/// lists stay valid (docs/sph.md "Performance and determinism"); at a sort
+/// it chooses every particle within `reach` of a wall. Unused by treatments
+/// whose particles are fixed in the tank frame.
+struct WallImages {
+  bool choose = true;  ///< choose afresh (a cell sort), or mirror `chosen` again
+  Real reach = 0;      ///< m, the kernel's support plus the Verlet skin
+  std::vector<std::uint32_t> chosen;  ///< the treatment's own record of its choice
+};
+
 /// Buffers a wall treatment may use within one add_sources() call (scratch of the system).
 struct WallScratch {
   CellList cells;          ///< e.g. a neighbour grid of the fluid
@@ -54,10 +67,11 @@ class Walls {
   /// boundary particles) in their initial state; empty for none.
   virtual ParticleArrays initial_boundary() const { return {}; }
   /// Appends the wall's particles (ghosts, boundary particles) to `src`,
-  /// after the fluid. `fluid_p` is the fluid pressure by fluid index.
+  /// after the fluid. `fluid_p` is the fluid pressure by fluid index;
+  /// `images` the choice of mirrored particles (where the sources follow the fluid).
   virtual void add_sources(const ParticleArrays& fluid, const std::vector<Real>& fluid_p,
                            const ParticleArrays& boundary, const FrameState& frame, const TaitEquation& eos,
-                           SourceParticles& src, WallScratch& scratch) const = 0;
+                           SourceParticles& src, WallScratch& scratch, WallImages& images) const = 0;
   /// Forces that are not pair terms (repulsive walls): adds to rates.fy/fz.
   virtual void add_wall_forces(const ParticleArrays& /*fluid*/, ParticleRates& /*rates*/, int /*threads*/) const {}
   /// Enforces the wall's kinematic condition on the fluid after a state

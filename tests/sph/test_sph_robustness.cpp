@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -88,7 +89,8 @@ TEST_CASE("SPH results are bitwise identical on 1 2 3 4 and 8 threads", "[sph][t
 // The predictor-corrector's second evaluation of a step finds the particles
 // where the first left them, so it reuses the neighbour lists; the pair sums
 // must be those of a fresh search, bit for bit (ghost walls, and boundary
-// particles whose own partner lists are kept too).
+// particles whose own partner lists are kept too). Without a Verlet skin, so
+// that every other evaluation searches.
 TEST_CASE("SPH neighbour lists reused while the particles stand still give the sums of a fresh search",
           "[sph][threads]") {
   for (const std::string walls : {"ghost", "dynamic"}) {
@@ -96,7 +98,7 @@ TEST_CASE("SPH neighbour lists reused while the particles stand still give the s
       SphTank tank(sphtest::settings_from_yaml(
           "tank: {breadth: 0.4, length: 1.0, height: 0.2, depth: 0.06, bottom_z: 0.0,\n"
           "  sph: {kernel: cubic, walls: " + walls + ", particles: 300, integrator: predictor-corrector,\n"
-          "        xsph: true, tensile_correction: true, sound_speed: 20, alpha: 0.05}}\n"));
+          "        xsph: true, tensile_correction: true, sound_speed: 20, alpha: 0.05, neighbour_skin: 0}}\n"));
       shake(tank, 2);  // a disordered, moving state
       SphSystem& s = const_cast<SphSystem&>(tank.system());
       // Two evaluations per step, and the second of each reused the first's search.
@@ -125,6 +127,89 @@ TEST_CASE("SPH neighbour lists reused while the particles stand still give the s
       CHECK(fresh.sigma_max == reused.sigma_max);
       CHECK(fresh_b == s.boundary_rates().drho);
       CHECK(fresh.sigma_max > 0.0);
+    }
+  }
+}
+
+// With a Verlet skin (docs/sph.md "Performance and determinism") the cell
+// order and partner lists of the last sort are kept while every source stays
+// within half the skin of where that sort found it. Then the pair sums are
+// those of a fresh sort and search to rounding (another summation order; the
+// pairs beyond the support add exact zeros), the Courant rate sigma exactly
+// (the same pairs within the support); a source that moves further starts a
+// new sort (no re-sort by step count here, so every later search is one).
+TEST_CASE("SPH partner lists kept within the Verlet skin give the sums of a fresh search", "[sph][threads]") {
+  for (const std::string walls : {"ghost", "dynamic", "adami"}) {
+    SECTION(walls) {
+      const double skin_dx = 0.3;
+      SphTank tank(sphtest::settings_from_yaml(
+          "tank: {breadth: 0.4, length: 1.0, height: 0.2, depth: 0.06, bottom_z: 0.0,\n"
+          "  sph: {kernel: cubic, walls: " + walls + ", particles: 300, integrator: symplectic, density: delta,\n"
+          "        xsph: true, sound_speed: 20, alpha: 0.05, resort_interval: 0, neighbour_skin: " +
+          std::to_string(skin_dx) + "}}\n"));
+      SphSystem& s = const_cast<SphSystem&>(tank.system());
+      const double half_skin = 0.5 * skin_dx * s.dx();
+      // Every evaluation: no kept source further than half the skin from its sort position.
+      auto furthest = [&s]() {
+        const SphEvaluation& ev = s.state().last;
+        double d2 = 0;
+        for (std::size_t k = 0; k < ev.sorted.size(); ++k) {
+          const double dy = ev.sorted.y[k] - ev.search_y[k], dz = ev.sorted.z[k] - ev.search_z[k];
+          d2 = std::max(d2, dy * dy + dz * dz);
+        }
+        return std::sqrt(d2);
+      };
+      double worst = 0;
+      const double w = tank.natural_frequency(), T = 2 * std::acos(-1.0) / w;
+      const sphtest::RampedSine motion{12.0 * std::acos(-1.0) / 180.0, w, T};
+      slosh::RollMotion a = motion.at(0.0);
+      // 12 intervals of T/40, then on until the particles have moved a quarter
+      // of the half skin since the last sort (so that the comparison below
+      // is one of kept lists on moved particles).
+      for (int k = 1; k <= 12 || (k <= 40 && furthest() < 0.25 * half_skin); ++k) {
+        const slosh::RollMotion b = motion.at(k * T / 40);
+        tank.advance(a, b);
+        a = b;
+        worst = std::max(worst, furthest());
+      }
+      INFO(s.evaluations() << " evaluations, " << s.neighbour_searches() << " searches, furthest move kept "
+                           << worst / s.dx() << " dx");
+      CHECK(worst <= half_skin);
+      CHECK(s.neighbour_searches() > 1);                     // the skin ran out: sorted again
+      CHECK(4 * s.neighbour_searches() < s.evaluations());   // but the lists were kept for most evaluations
+      // The current lists, kept: the particles have moved since their sort.
+      const double moved = furthest();
+      INFO("moved " << moved / s.dx() << " dx since the sort");
+      REQUIRE(moved >= 0.25 * half_skin);
+      const double t = s.time();
+      const auto searches = s.neighbour_searches();
+      s.evaluate(t);
+      REQUIRE(s.neighbour_searches() == searches);
+      const ParticleRates kept = s.rates();
+      const std::vector<double> kept_b = s.boundary_rates().drho;
+      s.fluid();  // a fresh sort and search at the same positions
+      s.evaluate(t);
+      REQUIRE(s.neighbour_searches() == searches + 1);
+      const ParticleRates& fresh = s.rates();
+      double amax = 0, da = 0, rmax = 0, dr = 0, umax = 0, du = 0;
+      for (std::size_t i = 0; i < s.fluid().size(); ++i) {
+        amax = std::max({amax, std::abs(fresh.ay[i]), std::abs(fresh.az[i])});
+        da = std::max({da, std::abs(kept.ay[i] - fresh.ay[i]), std::abs(kept.az[i] - fresh.az[i])});
+        rmax = std::max(rmax, std::abs(fresh.drho[i]));
+        dr = std::max(dr, std::abs(kept.drho[i] - fresh.drho[i]));
+        umax = std::max({umax, std::abs(fresh.uy[i] - s.fluid().vy[i]), std::abs(fresh.uz[i] - s.fluid().vz[i])});
+        du = std::max({du, std::abs(kept.uy[i] - fresh.uy[i]), std::abs(kept.uz[i] - fresh.uz[i])});
+      }
+      INFO("largest |a| " << amax << ", difference " << da << "; |drho/dt| " << rmax << ", " << dr
+                          << "; |XSPH| " << umax << ", " << du);
+      CHECK(amax > 0.0);
+      CHECK(da <= 1e-11 * amax);
+      CHECK(dr <= 1e-11 * rmax);
+      CHECK(du <= 1e-11 * umax + 1e-15);
+      CHECK(kept.sigma_max == fresh.sigma_max);
+      const std::vector<double>& fresh_b = s.boundary_rates().drho;
+      REQUIRE(kept_b.size() == fresh_b.size());
+      for (std::size_t i = 0; i < fresh_b.size(); ++i) CHECK(std::abs(kept_b[i] - fresh_b[i]) <= 1e-11 * rmax);
     }
   }
 }
