@@ -194,6 +194,7 @@ class ForceLoop final : public ForceModel {
     // Pairs of the lists beyond the support (within the Verlet skin) add
     // exact zeros (F = W = 0 there) but must not count for the Courant limit.
     const Real supp2 = kernel_.support() * kernel_.support();
+    const Real r2_floor = 1e-12 * s.h * s.h;
     const Real diff_k = 2.0 * s.delta * s.h * s.sound_speed;
     // rho^H_a - rho^H_b = (rho0 / c_s^2) g . r_ab: the hydrostatic density difference (linearised EOS).
     const Real hgy = s.rho0 / (s.sound_speed * s.sound_speed) * s.g.y;
@@ -248,15 +249,22 @@ class ForceLoop final : public ForceModel {
         const std::size_t b = list[k];
         const Real dy = qy[k] - Y[b], dz = qz[k] - Z[b];
         const Real r2 = dy * dy + dz * dz;
-        const Real r = std::sqrt(r2);
-        const Real F = kernel_.F(r);
         const Real dvy = qvy[k] - VY[b], dvz = qvz[k] - VZ[b];
         const Real vr = dvy * dy + dvz * dz;
         const Real rhoa = qrho[k], rhob = RHO[b], pa = qpor[k], pb = POR[b];
-        const Real inv_r2e = 1.0 / (r2 + eta2);
+        // One division per pair (the divider is the vectorised loop's
+        // slowest unit): x = 1/(r^2 (r^2 + eta^2) D_ab) gives the viscosity's
+        // 1/((r^2 + eta^2) D_ab), 1/(r^2 + eta^2) and 1/r = r / r^2. r^2 is
+        // kept away from 0 there (coincident particles: r_ab = 0, no force).
+        const Real r2c = std::max(r2, r2_floor);
+        const Real r = std::sqrt(r2c);
+        const Real r2e = r2 + eta2, D = Viscosity::density_factor(rhoa, rhob);
+        const Real x = 1.0 / (r2c * r2e * D);
+        const Real inv_r2e_d = x * r2c, inv_r2e = inv_r2e_d * D;
+        const Real F = kernel_.F(r, r * (x * r2e * D));
         const Real cont = m * vr * F;  // continuity: drho_a += m_b v_ab.r_ab F, drho_b likewise
         psig[k] = r2 < supp2 ? std::abs(vr) * inv_r2e : 0.0;
-        Real pterm = pa + pb + visc_.Pi(vr, inv_r2e, rhoa, rhob);
+        Real pterm = pa + pb + visc_.Pi(vr, inv_r2e_d);
         Real w = 0;
         if constexpr (kW) {
           w = kernel_.W(r);

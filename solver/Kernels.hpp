@@ -1,6 +1,6 @@
 #pragma once
 // 2-D smoothing kernels (docs/sph.md "Kernels (option), q = r/h"), one class each. q = r/h.
-// W(r) is the kernel; F(r) = (1/r) dW/dr (<= 0), so that
+// W(r) is the kernel; F(r) = (1/r) dW/dr (<= 0; F(r, 1/r) the same, 1/r given), so that
 // grad_a W_ab = F(r) r_ab. support() is the radius beyond which W = 0.
 // The kernel is a template parameter of the force loop (ForceLoop.hpp), so
 // the calls below are inlined: no virtual call per pair.
@@ -33,15 +33,17 @@ class CubicSplineKernel {
     return q < 1.0 ? inner : (q < 2.0 ? outer : 0.0);
   }
   // dW/dq = s (-3 q + 2.25 q^2) for q < 1, -0.75 s (2 - q)^2 for 1 <= q < 2;
-  // F = dW/dq / (h^2 q).
-  Real F(Real r) const {
+  // F = dW/dq / (h^2 q). F(r, inv_r) takes 1/r from the pair loop, which
+  // has it from its one division (ForceLoop.hpp), so F costs none.
+  Real F(Real r, Real inv_r) const {
     const Real q = r * inv_h_;
     const Real c = s_ * inv_h_ * inv_h_;
     const Real t = 2.0 - q;
     const Real inner = c * (-3.0 + 2.25 * q);
-    const Real outer = -0.75 * c * t * t / q;
+    const Real outer = -0.75 * c * t * t * h_ * inv_r;  // 1/q = h/r
     return q < 1.0 ? inner : (q < 2.0 ? outer : 0.0);
   }
+  Real F(Real r) const { return F(r, 1.0 / r); }
 
  private:
   Real h_, inv_h_, s_;
@@ -70,6 +72,7 @@ class GaussianKernel {
     const Real q2 = r * r * inv_h2_;
     return q2 < 9.0 ? -2.0 * s_ * inv_h2_ * std::exp(-q2) : 0.0;
   }
+  Real F(Real r, Real /*inv_r*/) const { return F(r); }
 
  private:
   Real h_, inv_h2_, s_, e9_;
@@ -99,6 +102,7 @@ class WendlandC2Kernel {
     const Real f = -5.0 * s_ * inv_h_ * inv_h_ * t * t * t;
     return q < 2.0 ? f : 0.0;
   }
+  Real F(Real r, Real /*inv_r*/) const { return F(r); }
 
  private:
   Real h_, inv_h_, s_;

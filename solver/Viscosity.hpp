@@ -28,8 +28,14 @@ struct ViscosityParams {
   virtual std::string name() const = 0;
 };
 
+/// A viscosity gives Pi_ab = k v_ab . r_ab / ((r^2 + 0.01 h^2) D_ab) (and a
+/// switch) through its density factor D_ab (density_factor()) and Pi(vr, x),
+/// x = 1 / ((r^2 + 0.01 h^2) D_ab), which the pair loop computes in the one
+/// division it makes per pair (ForceLoop.hpp).
+///
 /// Monaghan (1992) artificial viscosity with the approaching-pair switch:
-///   Pi_ab = -alpha c_s h mu_ab / rho_ab,  mu_ab = v_ab . r_ab / (r^2 + 0.01 h^2)  if v_ab . r_ab < 0, else 0.
+///   Pi_ab = -alpha c_s h mu_ab / rho_ab,  mu_ab = v_ab . r_ab / (r^2 + 0.01 h^2)  if v_ab . r_ab < 0, else 0,
+/// rho_ab = (rho_a + rho_b) / 2: D_ab = rho_a + rho_b, k = -2 alpha c_s h.
 class MonaghanViscosity {
  public:
   static constexpr const char* name = "artificial";
@@ -41,8 +47,9 @@ class MonaghanViscosity {
   MonaghanViscosity(const Params& p, const PairConstants& c) : k_(-2.0 * p.alpha * c.sound_speed * c.h) {}
   // A select rather than a branch: the sign of v_ab . r_ab is unpredictable,
   // and the select lets the pair loop vectorise.
-  Real Pi(Real vr, Real inv_r2e, Real rho_a, Real rho_b) const {
-    const Real pi = k_ * vr * inv_r2e / (rho_a + rho_b);  // rho_ab = (rho_a + rho_b)/2
+  static Real density_factor(Real rho_a, Real rho_b) { return rho_a + rho_b; }
+  Real Pi(Real vr, Real inv_r2e_d) const {
+    const Real pi = k_ * vr * inv_r2e_d;
     return vr < 0.0 ? pi : 0.0;
   }
 
@@ -62,7 +69,8 @@ class ClearyViscosity {
   };
   static std::shared_ptr<const Params> read(SceneSection& sph);
   ClearyViscosity(const Params& p, const PairConstants& c) : k_(-8.0 * (c.rho0 * p.kinematic_viscosity)) {}
-  Real Pi(Real vr, Real inv_r2e, Real rho_a, Real rho_b) const { return k_ * vr * inv_r2e / (rho_a * rho_b); }
+  static Real density_factor(Real rho_a, Real rho_b) { return rho_a * rho_b; }  // D_ab, k = -2 xi mu
+  Real Pi(Real vr, Real inv_r2e_d) const { return k_ * vr * inv_r2e_d; }
 
  private:
   Real k_;
