@@ -199,7 +199,7 @@ class ForceLoop final : public ForceModel {
     // rho^H_a - rho^H_b = (rho0 / c_s^2) g . r_ab: the hydrostatic density difference (linearised EOS).
     const Real hgy = s.rho0 / (s.sound_speed * s.sound_speed) * s.g.y;
     const Real hgz = s.rho0 / (s.sound_speed * s.sound_speed) * s.g.z;
-    const bool need_w = s.xsph || s.tensile, xsph = s.xsph, tensile = s.tensile;
+    const bool need_w = s.xsph || s.tensile, xsph = s.xsph, tensile = s.tensile, diffusion = diff_k != 0.0;
     const TensileWeights tw = tensile_weights(tensile, s.tensile_form);
     const Real xsph_k = s.xsph ? 2.0 * s.xsph_eps : 0.0;
     const Real* Y = src.y.data();
@@ -242,9 +242,12 @@ class ForceLoop final : public ForceModel {
     };
     Piece piece[kChunk];
     // with_w: std::true_type where XSPH or the tensile correction need W
-    // (scene options), so that the common case computes no W at all.
-    auto fluid_terms = [&](auto with_w, const std::uint32_t* list, int count) __attribute__((always_inline)) {
-      constexpr bool kW = decltype(with_w)::value;
+    // (scene options), so that the common case computes no W at all;
+    // with_d likewise where the density diffusion is on (delta > 0), so that
+    // a run without it neither gathers 1/rho_b nor computes its zeros.
+    auto fluid_terms = [&](auto with_w, auto with_d, const std::uint32_t* list, int count)
+                           __attribute__((always_inline)) {
+      constexpr bool kW = decltype(with_w)::value, kD = decltype(with_d)::value;
       for (int k = 0; k < count; ++k) {
         const std::size_t b = list[k];
         const Real dy = qy[k] - Y[b], dz = qz[k] - Z[b];
@@ -271,11 +274,15 @@ class ForceLoop final : public ForceModel {
           pterm += tensile_pair_term(tw, qten[k], TEN[b], pa, pb, w * inv_wdx);  // 0 when off
         }
         const Real cm = m * pterm * F;
-        // Density diffusion (zero when off: diff_k = 0 adds exact zeros, no branch).
-        const Real rhoT = (rhoa - rhob) - (hgy * dy + hgz * dz);
-        const Real d = m * diff_k * rhoT * r2 * F * inv_r2e;
-        odrho[k] = cont + d * IRHO[b];
-        pdrho[k] = cont - d * qirho[k];
+        if constexpr (kD) {  // density diffusion
+          const Real rhoT = (rhoa - rhob) - (hgy * dy + hgz * dz);
+          const Real d = m * diff_k * rhoT * r2 * F * inv_r2e;
+          odrho[k] = cont + d * IRHO[b];
+          pdrho[k] = cont - d * qirho[k];
+        } else {
+          odrho[k] = cont;
+          pdrho[k] = cont;
+        }
         pay[k] = cm * dy;  // b's; a's is minus it
         paz[k] = cm * dz;
         if constexpr (kW) {
@@ -308,10 +315,14 @@ class ForceLoop final : public ForceModel {
         count += len;
         k = stop;
       }
-      if (need_w)
-        fluid_terms(std::true_type{}, list, count);
+      if (need_w && diffusion)
+        fluid_terms(std::true_type{}, std::true_type{}, list, count);
+      else if (need_w)
+        fluid_terms(std::true_type{}, std::false_type{}, list, count);
+      else if (diffusion)
+        fluid_terms(std::false_type{}, std::true_type{}, list, count);
       else
-        fluid_terms(std::false_type{}, list, count);
+        fluid_terms(std::false_type{}, std::false_type{}, list, count);
       // with_xsph: std::true_type where XSPH is on (its sums in the same pass).
       auto scatter = [&](auto with_xsph) __attribute__((always_inline)) {
         constexpr bool kX = decltype(with_xsph)::value;
