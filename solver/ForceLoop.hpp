@@ -227,7 +227,7 @@ class ForceLoop final : public ForceModel {
     // scattered, particle by particle, to the partners (scalar) and summed
     // for the particle. The chunks follow from the kept lists alone, so a
     // search and a reuse of its lists give the same sums bit for bit. Every
-    // fluid particle has the same mass (SourceParticles::append_fluid):
+    // fluid particle has the same mass (FluidSources::m):
     // m_a = m_b, and a's terms are minus b's where they differ only by it.
     const std::uint32_t* FL = L.fluid.data();
     const std::uint32_t* FB = L.fluid_begin.data();

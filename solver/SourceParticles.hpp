@@ -1,8 +1,9 @@
 #pragma once
 // The particles a fluid particle interacts with in one force evaluation:
 // the fluid itself, then the wall's particles (ghost mirrors or boundary
-// particles), gathered once per evaluation and then copied in cell order so
-// that the pair loop reads contiguous memory.
+// particles), copied once per evaluation in cell order so that the pair loop
+// reads contiguous memory (the fluid is read in place, FluidSources; the
+// walls' particles are collected first, SourceParticles).
 
 #include "solver/TensileCorrection.hpp"
 #include "solver/Types.hpp"
@@ -15,6 +16,13 @@
 namespace slosh::sph {
 
 enum class SourceKind : std::uint8_t { Fluid = 0, Ghost = 1, Boundary = 2 };
+
+/// The fluid as the first block of the sources, read in place (fluid index i is source i).
+struct FluidSources {
+  const Real *y, *z, *vy, *vz, *rho, *p;
+  Real m;         ///< kg/m, every fluid particle's
+  std::size_t n;  ///< fluid particles
+};
 
 struct SourceParticles {
   std::vector<Real> y, z, vy, vz, rho, p;
@@ -31,32 +39,10 @@ struct SourceParticles {
     kind.clear();
     index.clear();
   }
-  /// Keeps the first n sources.
-  void truncate(std::size_t n) {
-    for (auto* v : {&y, &z, &vy, &vz, &rho, &p, &p_over_rho2, &inv_rho, &tensile, &m}) v->resize(std::min(n, v->size()));
-    kind.resize(std::min(n, kind.size()));
-    index.resize(std::min(n, index.size()));
-  }
   void reserve(std::size_t n) {
     for (auto* v : {&y, &z, &vy, &vz, &rho, &p, &p_over_rho2, &inv_rho, &tensile, &m}) v->reserve(n);
     kind.reserve(n);
     index.reserve(n);
-  }
-  /// Appends n fluid particles (fluid indices 0..n-1) as bulk copies: the
-  /// per-element push() costs more than the pair loop can spare.
-  void append_fluid(std::size_t n, const Real* y_, const Real* z_, const Real* vy_, const Real* vz_,
-                    const Real* rho_, const Real* p_, Real m_) {
-    y.insert(y.end(), y_, y_ + n);
-    z.insert(z.end(), z_, z_ + n);
-    vy.insert(vy.end(), vy_, vy_ + n);
-    vz.insert(vz.end(), vz_, vz_ + n);
-    rho.insert(rho.end(), rho_, rho_ + n);
-    p.insert(p.end(), p_, p_ + n);
-    m.insert(m.end(), n, m_);
-    kind.insert(kind.end(), n, SourceKind::Fluid);
-    const std::size_t first = index.size();
-    index.resize(first + n);
-    for (std::size_t i = 0; i < n; ++i) index[first + i] = static_cast<std::uint32_t>(i);
   }
   /// Appends one particle; the pressure-derived fields are filled by gather().
   void push(Real y_, Real z_, Real vy_, Real vz_, Real rho_, Real p_, Real m_, SourceKind k, std::uint32_t idx) {
@@ -70,29 +56,41 @@ struct SourceParticles {
     kind.push_back(k);
     index.push_back(idx);
   }
-  /// this = other permuted by order (this[k] = other[order[k]]), with the
-  /// pressure-derived fields p_over_rho2, inv_rho and tensile computed on the
-  /// way (coefficient 0: no tensile correction). Parallel with a static split
-  /// of k, so that each thread writes the contiguous part of the sorted
-  /// arrays that its bands of the pair loop then read (ForceLoop.hpp).
-  void gather(const SourceParticles& o, const std::vector<std::size_t>& order, TensileForm form,
-              Real tensile_coefficient, int threads) {
+  /// this = the sources permuted by order (this[k] = source order[k]): the
+  /// sources are the fluid (indices 0 .. fluid.n - 1, read in place) and
+  /// then `walls` (index fluid.n + j is walls[j]); the pressure-derived
+  /// fields p_over_rho2, inv_rho and tensile are computed on the way
+  /// (coefficient 0: no tensile correction). same_order: the order and the
+  /// sources are those of the last gather, so kind, index and m are kept
+  /// and only the values copied. Parallel with a static split of k, so that
+  /// each thread writes the contiguous part of the sorted arrays that its
+  /// bands of the pair loop then read (ForceLoop.hpp).
+  void gather(const FluidSources& f, const SourceParticles& walls, const std::vector<std::size_t>& order,
+              TensileForm form, Real tensile_coefficient, bool same_order, int threads) {
     const std::size_t n = order.size();
-    for (auto* v : {&y, &z, &vy, &vz, &rho, &p, &m, &p_over_rho2, &inv_rho, &tensile}) v->resize(n);
-    kind.resize(n);
-    index.resize(n);
+    if (!same_order || kind.size() != n) {
+      for (auto* v : {&y, &z, &vy, &vz, &rho, &p, &m, &p_over_rho2, &inv_rho, &tensile}) v->resize(n);
+      kind.resize(n);
+      index.resize(n);
+#pragma omp parallel for schedule(static) num_threads(threads)
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t i = order[k];
+        const bool fluid = i < f.n;
+        m[k] = fluid ? f.m : walls.m[i - f.n];
+        kind[k] = fluid ? SourceKind::Fluid : walls.kind[i - f.n];
+        index[k] = fluid ? static_cast<std::uint32_t>(i) : walls.index[i - f.n];
+      }
+    }
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (std::size_t k = 0; k < n; ++k) {
       const std::size_t i = order[k];
-      y[k] = o.y[i];
-      z[k] = o.z[i];
-      vy[k] = o.vy[i];
-      vz[k] = o.vz[i];
-      rho[k] = o.rho[i];
-      p[k] = o.p[i];
-      m[k] = o.m[i];
-      kind[k] = o.kind[i];
-      index[k] = o.index[i];
+      if (i < f.n) {
+        y[k] = f.y[i], z[k] = f.z[i], vy[k] = f.vy[i], vz[k] = f.vz[i], rho[k] = f.rho[i], p[k] = f.p[i];
+      } else {
+        const std::size_t j = i - f.n;
+        y[k] = walls.y[j], z[k] = walls.z[j], vy[k] = walls.vy[j], vz[k] = walls.vz[j], rho[k] = walls.rho[j],
+        p[k] = walls.p[j];
+      }
       inv_rho[k] = 1.0 / rho[k];
       const Real r2 = inv_rho[k] * inv_rho[k];
       p_over_rho2[k] = p[k] * r2;

@@ -202,11 +202,11 @@ void SphSystem::evaluate_at(Real t, bool positions_moved) {
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (long i = 0; i < n; ++i) p[i] = eos_.pressure(fluid.rho[i]);
 
-  // Sources: the fluid, then the wall's particles; cell-sorted copy.
-  SourceParticles& src = scratch_.src;
+  // Sources: the fluid (read in place), then the wall's particles; cell-sorted copy.
+  const FluidSources fsrc{fluid.y.data(), fluid.z.data(), fluid.vy.data(), fluid.vz.data(),
+                          fluid.rho.data(), p.data(),          fluid.mass,     fluid.size()};
+  SourceParticles& src = scratch_.src;  // the wall's particles
   src.clear();
-  src.append_fluid(fluid.size(), fluid.y.data(), fluid.z.data(), fluid.vy.data(), fluid.vz.data(),
-                   fluid.rho.data(), p.data(), fluid.mass);
   // Between sorts the walls mirror the particles they chose at the last sort
   // (without a skin every move is a sort).
   ev.images.choose = !ev.cells_current || (positions_moved && skin_ <= 0.0);
@@ -219,17 +219,27 @@ void SphSystem::evaluate_at(Real t, bool positions_moved) {
   // mirror the same particles until the next sort), or, without a skin,
   // while the integrator says the particles did not move (between the
   // predictor and the corrector). Otherwise the sources are sorted anew.
-  const bool same_sources = ev.cells_current && src.size() == ev.cells.order().size();
+  const bool same_sources = ev.cells_current && fsrc.n + src.size() == ev.cells.order().size();
   bool keep = same_sources && !positions_moved;
-  if (same_sources && positions_moved && skin_ > 0.0) keep = within_skin(src);
+  if (same_sources && positions_moved && skin_ > 0.0) keep = within_skin(fsrc, src);
   if (!keep && !ev.images.choose) {
     // A sort: the walls choose their images at these positions.
-    src.truncate(fluid.size());
+    src.clear();
     ev.images.choose = true;
     walls_->add_sources(fluid, p, state_.boundary, ev.frame, eos_, src, scratch_.walls, ev.images);
   }
-  if (!keep) ev.cells.build(src.y.data(), src.z.data(), src.size());
-  ev.sorted.gather(src, ev.cells.order(), set_.tensile.form, set_.tensile.particle_coefficient(), threads);
+  if (!keep) {
+    // The cell sort, of the fluid and the wall's particles in one list.
+    std::vector<Real>& ys = scratch_.sort_y;
+    std::vector<Real>& zs = scratch_.sort_z;
+    ys.assign(fluid.y.begin(), fluid.y.end());
+    zs.assign(fluid.z.begin(), fluid.z.end());
+    ys.insert(ys.end(), src.y.begin(), src.y.end());
+    zs.insert(zs.end(), src.z.begin(), src.z.end());
+    ev.cells.build(ys.data(), zs.data(), ys.size());
+  }
+  ev.sorted.gather(fsrc, src, ev.cells.order(), set_.tensile.form, set_.tensile.particle_coefficient(), keep,
+                   threads);
   if (!keep) {
     ev.search_y = ev.sorted.y;
     ev.search_z = ev.sorted.z;
@@ -263,18 +273,20 @@ void SphSystem::evaluate_at(Real t, bool positions_moved) {
 
 // Whether every source is within half the skin of where the last cell sort
 // put it (the sources in that sort's order). A NaN position counts as far.
-bool SphSystem::within_skin(const SourceParticles& src) const {
+bool SphSystem::within_skin(const FluidSources& fluid, const SourceParticles& walls) const {
   const SphEvaluation& ev = state_.last;
   const std::size_t* order = ev.cells.order().data();
   const Real* sy = ev.search_y.data();
   const Real* sz = ev.search_z.data();
   const Real lim2 = 0.25 * skin_ * skin_;
-  const long n = static_cast<long>(src.size());
+  const long n = static_cast<long>(ev.cells.order().size());
+  const std::size_t nf = fluid.n;
   int far = 0;  // a max is order-free: the same answer for any thread count
 #pragma omp parallel for schedule(static) num_threads(pair_.threads) reduction(max : far)
   for (long k = 0; k < n; ++k) {
     const std::size_t i = order[k];
-    const Real dy = src.y[i] - sy[k], dz = src.z[i] - sz[k];
+    const Real y = i < nf ? fluid.y[i] : walls.y[i - nf], z = i < nf ? fluid.z[i] : walls.z[i - nf];
+    const Real dy = y - sy[k], dz = z - sz[k];
     if (!(dy * dy + dz * dz <= lim2)) far = 1;
   }
   return far == 0;

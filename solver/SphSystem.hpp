@@ -81,7 +81,8 @@ struct SphState {
 /// Buffers used within one evaluation or step, never carried from one to the next
 /// (except the pair loop's partner lists, reused only while lists_valid).
 struct SphScratch {
-  SourceParticles src;       ///< sources before sorting
+  SourceParticles src;       ///< the wall's sources before sorting (the fluid is read in place)
+  std::vector<Real> sort_y, sort_z;  ///< all sources' positions for a cell sort
   CellList sort_cells;       ///< for resort_by_cell (state.last.cells stays that of the last evaluation)
   PairLoopScratch pair;      ///< the pair loop's accumulators and partner lists
   StageScratch stages;       ///< the integrator's stage copies
@@ -207,7 +208,7 @@ class SphSystem {
   /// The evaluation; positions_moved: they changed since the last evaluation
   /// (search again, unless every source is still within the Verlet skin).
   void evaluate_at(Real t, bool positions_moved);
-  bool within_skin(const SourceParticles& src) const;
+  bool within_skin(const FluidSources& fluid, const SourceParticles& walls) const;
   void finish_step();
   void resort_by_cell();
   /// Repairs or excludes the particles with a density outside the band
