@@ -49,8 +49,10 @@ void GeneralizedWallBoundary::add_sources(const ParticleArrays& fluid, const std
 }  // namespace
 
 Variant<WallParams> generalized_wall_boundary_variant() {
-  return lattice_walls_variant("adami", [](const WallContext& c, int layers) -> std::unique_ptr<Walls> {
-    return std::make_unique<GeneralizedWallBoundary>(c, layers);
+  return lattice_walls_variant("adami", [](SceneSection&) -> LatticeBuild {
+    return [](const WallContext& c, int layers) -> std::unique_ptr<Walls> {
+      return std::make_unique<GeneralizedWallBoundary>(c, layers);
+    };
   });
 }
 

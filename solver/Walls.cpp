@@ -62,12 +62,11 @@ struct LatticeWallParams final : WallParams {
 };
 }  // namespace
 
-Variant<WallParams> lattice_walls_variant(const std::string& name,
-                                          std::function<std::unique_ptr<Walls>(const WallContext&, int)> build) {
-  return {name, [name, build](SceneSection& sph) -> std::shared_ptr<const WallParams> {
+Variant<WallParams> lattice_walls_variant(const std::string& name, std::function<LatticeBuild(SceneSection&)> read) {
+  return {name, [name, read](SceneSection& sph) -> std::shared_ptr<const WallParams> {
             auto p = std::make_shared<LatticeWallParams>();
             p->kind = name;
-            p->build = build;
+            p->build = read(sph);
             if (sph.has("boundary_layers")) p->rows = sph.integer("boundary_layers", Range::between(1, 8));
             return p;
           }};

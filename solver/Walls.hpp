@@ -132,10 +132,13 @@ class LatticeWalls : public Walls {
   std::vector<Real> y_, z_;  ///< the wall particles
 };
 
+/// Makes a LatticeWalls treatment with `layers` rows.
+using LatticeBuild = std::function<std::unique_ptr<Walls>(const WallContext&, int layers)>;
+
 /// The registry entry of a LatticeWalls treatment: scene name `name`, key
-/// `boundary_layers` (1-8; default ceil(support / dx)); build(c, layers) makes it.
-Variant<WallParams> lattice_walls_variant(
-    const std::string& name, std::function<std::unique_ptr<Walls>(const WallContext&, int layers)> build);
+/// `boundary_layers` (1-8; default ceil(support / dx)); read(sph) reads the
+/// treatment's own keys and returns what builds it.
+Variant<WallParams> lattice_walls_variant(const std::string& name, std::function<LatticeBuild(SceneSection&)> read);
 
 /// A neighbour grid of the fluid particles alone (cells of the kernel
 /// support over the tank and one support around it): the wall treatments

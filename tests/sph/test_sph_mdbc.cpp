@@ -12,6 +12,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -111,4 +112,40 @@ TEST_CASE("SPH particle put exactly in a roof corner between mDBC walls keeps it
       // holds it to them (measured: 0.26 mm below the roof after 0.1 s).
     }
   }
+}
+
+// The cause of mDBC's ringing in still water (docs/sph.md "Walls (option)"):
+// the fitted density gradient at the ghost nodes, carried 2 d beyond them to
+// the wall particles, feeds the liquid's short-wave noise back into it. The
+// case-2 tank (400 particles, Wendland, delta-SPH, c_s = 10 m/s) held still
+// for 10 s: with the fitted gradient the bottom force drifts from the weight
+// (measured 0.8 % by 10 s, 10 % by 33 s, 54 % by 47 s), with the hydrostatic
+// gradient of `mdbc_gradient: hydrostatic` it stays within 0.1 % (50 s measured).
+TEST_CASE("SPH still water with mDBC walls rings with the fitted gradient and not with the hydrostatic one",
+          "[sph][mdbc]") {
+  auto worst_drift = [](const std::string& gradient) {
+    SphTank tank(sphtest::settings_from_yaml(
+        "tank: {breadth: 0.333, length: 0.05, depth: 0.056, height: 0.098, bottom_z: 0.0,\n"
+        "  sph: {particles: 400, h_over_dx: 1.28, sound_speed: 10, alpha: 0.01, kernel: wendland, walls: mdbc,\n"
+        "        mdbc_gradient: " + gradient + ", density: delta, delta: 0.1, integrator: symplectic, courant: 0.2,\n"
+        "        settling: {duration: 0.5, damping_time: 0.05}}}\n"));
+    const SphSystem& s = tank.system();
+    const double weight = s.liquid_mass() * 9.81;
+    double worst = 0;
+    for (int k = 0; k < 100; ++k) {  // 10 s in samples of 0.1 s
+      slosh::RollMotion a, b;
+      a.t = 0.1 * k;
+      b.t = 0.1 * (k + 1);
+      tank.advance(a, b);
+      double fz = 0;
+      for (std::size_t i = 0; i < s.fluid().size(); ++i) fz += s.rates().fz[i];
+      worst = std::max(worst, std::abs(s.fluid().mass * fz / weight - 1.0));
+    }
+    return worst;
+  };
+  const double fitted = worst_drift("fitted"), hydrostatic = worst_drift("hydrostatic");
+  INFO("worst bottom-force drift over 10 s: fitted gradient " << 100 * fitted << " %, hydrostatic "
+                                                             << 100 * hydrostatic << " %");
+  CHECK(hydrostatic < 0.003);
+  CHECK(fitted > 2.0 * hydrostatic);
 }
