@@ -90,9 +90,9 @@ struct SphScratch {
   ShiftingScratch shifting;  ///< particle shifting's buffers
   std::vector<std::size_t> perm;
   std::vector<Real> reorder, density;
-  /// The pair scratch's partner lists belong to the sources of state.last at
-  /// the current positions (false after a re-sort, a restore, or writable
-  /// access to the fluid).
+  /// The pair scratch's partner lists are those of state.last's cells and
+  /// search positions (false after a new sort, a restore, or writable access
+  /// to the fluid).
   bool lists_valid = false;
 };
 
