@@ -27,7 +27,7 @@ tank:
     viscosity: cleary
     kinematic_viscosity: 8.45e-05
     kernel: wendland
-    walls: adami   # mdbc is available; it rings in still water after ~20 s (docs/sph.md "Robust defaults")
+    walls: adami   # mdbc is available; with the fitted gradient it rings in still water after ~20 s, not with mdbc_gradient: hydrostatic (docs/sph.md "Robust defaults")
     density: delta
     delta: 0.1
     shifting: none   # lind is available; off by default: docs/sph.md "Robust defaults"
