@@ -10,14 +10,15 @@ namespace {
 
 /// Mirror (ghost) particles with corner images (Randles & Libersky style, as
 /// in the reference study). A ghost mirrors a fluid particle within the
-/// kernel support of a wall: same tangential velocity, reversed normal velocity
+/// kernel support of a wall (plus the Verlet skin, chosen at each cell sort): same tangential velocity, reversed normal velocity
 /// (the walls are at rest in the tank frame), pressure continued
 /// hydrostatically P' = P + rho0 g_eff . (r' - r) with g_eff the body-force
 /// field at the wall point, density from the equation of state. Fluid within
 /// 0.25 dx of a wall loses its normal velocity towards the wall.
 class GhostWalls final : public Walls {
  public:
-  GhostWalls(TankGeometry g, Real support, Real dx) : geo_(g), support_(support), dx_(dx) {}
+  // reach: how far from a wall a particle is mirrored (the support plus the Verlet skin).
+  GhostWalls(TankGeometry g, Real reach, Real dx) : geo_(g), reach_(reach), dx_(dx) {}
   std::string name() const override { return "ghost"; }
   void add_sources(const ParticleArrays& fluid, const std::vector<Real>& fluid_p, const ParticleArrays& boundary,
                    const FrameState& frame, const TaitEquation& eos, SourceParticles& src,
@@ -27,14 +28,14 @@ class GhostWalls final : public Walls {
  private:
   static constexpr unsigned kLeft = 1, kRight = 2, kBottom = 4, kRoof = 8;  // WallImages::chosen: i << 4 | walls
   TankGeometry geo_;
-  Real support_, dx_;
+  Real reach_, dx_;
 };
 
 /// No keys of its own.
 struct GhostWallParams final : WallParams {
   std::string name() const override { return "ghost"; }
   std::unique_ptr<Walls> make(const WallContext& c) const override {
-    return std::make_unique<GhostWalls>(c.geometry, c.support, c.dx);
+    return std::make_unique<GhostWalls>(c.geometry, std::max(c.support, c.search_radius), c.dx);
   }
 };
 
@@ -66,15 +67,14 @@ void GhostWalls::add_sources(const ParticleArrays& fluid, const std::vector<Real
   };
   std::vector<std::uint32_t>& chosen = images.chosen;
   if (images.choose) {
-    // Every particle within the reach of a wall (the support, plus the
-    // Verlet skin: a particle that comes within the support before the next
-    // sort is mirrored already), in fluid order.
-    const Real reach = std::max(images.reach, support_);
+    // Every particle within reach of a wall (the support plus the Verlet
+    // skin: a particle that comes within the support before the next sort
+    // is mirrored already), in fluid order.
     chosen.clear();
     for (std::size_t i = 0; i < fluid.size(); ++i) {
       const Real y = fluid.y[i], z = fluid.z[i];
-      const unsigned walls = (y - geo_.y_left < reach ? kLeft : 0u) | (geo_.y_right - y < reach ? kRight : 0u) |
-                             (z - geo_.z_bottom < reach ? kBottom : 0u) | (geo_.z_roof - z < reach ? kRoof : 0u);
+      const unsigned walls = (y - geo_.y_left < reach_ ? kLeft : 0u) | (geo_.y_right - y < reach_ ? kRight : 0u) |
+                             (z - geo_.z_bottom < reach_ ? kBottom : 0u) | (geo_.z_roof - z < reach_ ? kRoof : 0u);
       if (walls) chosen.push_back(static_cast<std::uint32_t>(i) << 4 | walls);
     }
   }

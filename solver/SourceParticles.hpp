@@ -8,7 +8,6 @@
 #include "solver/TensileCorrection.hpp"
 #include "solver/Types.hpp"
 
-#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>

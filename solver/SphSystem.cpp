@@ -98,8 +98,13 @@ SphSystem::SphSystem(const SphSettings& s)
     if (yc < y_lo - 1e-12 || yc > y_hi + 1e-12 || z >= z_surface) return rho0;
     return eos.density(rho0 * g * (z_surface - z));
   };
-  const WallContext wall_context{geo_,   h_,         force_->support(), dx_,         eos_.sound_speed(),
-                                 s.rho0, fluid.mass, queries_.get(),    rest_density};
+  // The partner lists reach the support plus the Verlet skin (docs/sph.md
+  // "Performance and determinism"), and so do the cells of the last sort.
+  skin_ = std::max(0.0, s.neighbour_skin) * dx_;
+  pair_.search_radius = force_->support() + skin_;
+  const WallContext wall_context{geo_,   h_,         force_->support(), dx_,
+                                 eos_.sound_speed(), s.rho0, fluid.mass, queries_.get(),
+                                 pair_.search_radius, rest_density};
   walls_ = set_.walls->make(wall_context);
   state_.boundary = walls_->initial_boundary();
   density_ = set_.density->make();
@@ -117,10 +122,6 @@ SphSystem::SphSystem(const SphSettings& s)
   pair_.delta = density_->diffusion_delta();
   pair_.threads = std::max(1, s.threads);
 
-  // The partner lists reach the support plus the Verlet skin (docs/sph.md
-  // "Performance and determinism"), and so do the cells of the last sort.
-  skin_ = std::max(0.0, s.neighbour_skin) * dx_;
-  pair_.search_radius = force_->support() + skin_;
   const Real margin = pair_.search_radius + (set_.walls->layers(wall_context) + 1) * dx_;
   state_.last.cells.configure(geo_.y_left - margin, geo_.y_right + margin, geo_.z_bottom - margin,
                               geo_.z_roof + margin, pair_.search_radius);
@@ -210,7 +211,6 @@ void SphSystem::evaluate_at(Real t, bool positions_moved) {
   // Between sorts the walls mirror the particles they chose at the last sort
   // (without a skin every move is a sort).
   ev.images.choose = !ev.cells_current || (positions_moved && skin_ <= 0.0);
-  ev.images.reach = pair_.search_radius;
   walls_->add_sources(fluid, p, state_.boundary, ev.frame, eos_, src, scratch_.walls, ev.images);
   // Verlet lists (docs/sph.md "Performance and determinism"): the cell order
   // and partner lists of the last sort are kept while the sources are those

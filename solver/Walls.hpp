@@ -34,6 +34,7 @@ struct WallContext {
   Real rho0 = 1000.0;        ///< kg/m^3
   Real particle_mass = 0.0;  ///< kg/m, of a fluid particle
   const KernelQueries* kernel = nullptr;  ///< the scene's kernel (owned by the system, outlives the walls)
+  Real search_radius = 0.0;  ///< m, the support plus the Verlet skin: how far from a wall images are chosen (WallImages)
   /// kg/m^3, the density at rest at a point of the wall lattice: hydrostatic
   /// below the liquid's initial region, rho0 elsewhere (docs/sph.md
   /// "Equilibrium start"); the initial density of wall particles that carry one.
@@ -45,11 +46,10 @@ struct WallContext {
 /// follow the fluid mirrors the same particles across the same walls in the
 /// same order, so that the sources keep their numbering and the partner
 /// lists stay valid (docs/sph.md "Performance and determinism"); at a sort
-/// it chooses every particle within `reach` of a wall. Unused by treatments
-/// whose particles are fixed in the tank frame.
+/// it chooses every particle within WallContext::search_radius of a wall.
+/// Unused by treatments whose particles are fixed in the tank frame.
 struct WallImages {
   bool choose = true;  ///< choose afresh (a cell sort), or mirror `chosen` again
-  Real reach = 0;      ///< m, the kernel's support plus the Verlet skin
   std::vector<std::uint32_t> chosen;  ///< the treatment's own record of its choice
 };
 
