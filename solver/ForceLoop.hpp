@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 
@@ -61,10 +62,12 @@ class ForceLoop final : public ForceModel {
     PartnerLists* lists;            // one per band
   };
  public:
-  ForceLoop(Kernel k, Viscosity v) : kernel_(k), visc_(v), avx2_(cpu_has_avx2()) {}
+  ForceLoop(Kernel k, Viscosity v) : kernel_(k), visc_(v), isa_(pick_isa()) {}
 
   std::string kernel_name() const override { return Kernel::name; }
-  std::string instruction_set() const override { return avx2_ ? "avx2+fma" : "baseline"; }
+  std::string instruction_set() const override {
+    return isa_ == Isa::Avx512 ? "avx512" : isa_ == Isa::Avx2 ? "avx2+fma" : "baseline";
+  }
   std::string viscosity_name() const override { return Viscosity::name; }
   Real support() const override { return kernel_.support(); }
   Real W(Real r) const override { return kernel_.W(r); }
@@ -139,7 +142,9 @@ class ForceLoop final : public ForceModel {
         acc.zero(band_begin[blk], band_begin[blk + 1]);
         acc.zero(n + band_begin[blk + 1], n + halo_end[blk]);
 #ifdef SLOSH_SPH_AVX2
-        band_sigma[blk] = avx2_ ? sweep_band_avx2(c, blk) : sweep_band(c, blk);
+        band_sigma[blk] = isa_ == Isa::Avx512 ? sweep_band_avx512(c, blk)
+                          : isa_ == Isa::Avx2   ? sweep_band_avx2(c, blk)
+                                                : sweep_band(c, blk);
 #else
         band_sigma[blk] = sweep_band(c, blk);
 #endif
@@ -180,7 +185,8 @@ class ForceLoop final : public ForceModel {
   // One band of the pair loop: the sources of rows [row_start[blk], row_start[blk + 1])
   // with their partners above them. Returns the band's largest sigma (Courant).
   // Its own function, rather than the body of the parallel loop, so that it
-  // can be compiled twice: for the baseline instruction set, and for AVX2.
+  // can be compiled three times: for the baseline instruction set, for AVX2
+  // and for AVX-512.
   template <bool kAvx2>
   __attribute__((always_inline)) inline Real sweep_band_impl(const Sweep& c, int blk) const {
     const SourceParticles& src = c.src;
@@ -485,6 +491,19 @@ class ForceLoop final : public ForceModel {
   __attribute__((target("avx2,fma"))) Real sweep_band_avx2(const Sweep& c, int blk) const {
     return sweep_band_impl<true>(c, blk);
   }
+  // And for AVX-512 (eight pairs per instruction, and 32 vector registers,
+  // so that the pair terms with W, the tensile term and XSPH no longer spill
+  // to the stack), where the processor has AVX-512 F, VL and DQ. The
+  // neighbour search stays the AVX2 one (four candidates suffice there).
+#if defined(__clang__)
+#define SLOSH_SPH_AVX512_TARGET "avx512f,avx512vl,avx512dq,avx2,fma"
+#else
+#define SLOSH_SPH_AVX512_TARGET "avx512f,avx512vl,avx512dq,avx2,fma,prefer-vector-width=512"
+#endif
+  __attribute__((target(SLOSH_SPH_AVX512_TARGET))) Real sweep_band_avx512(const Sweep& c, int blk) const {
+    return sweep_band_impl<true>(c, blk);
+  }
+#undef SLOSH_SPH_AVX512_TARGET
 #endif
 
  private:
@@ -571,19 +590,35 @@ class ForceLoop final : public ForceModel {
   }
 
   static constexpr int kChunk = 128;  // pairs per vectorised chunk (its arrays stay in L1)
-  static bool cpu_has_avx2() {
+  enum class Isa { Baseline, Avx2, Avx512 };
+  // The best build this processor runs, unless the environment asks for a
+  // lesser one (to compare results bit for bit with another machine):
+  // SLOSH_SPH_ISA=baseline|avx2|avx512, or SLOSH_SPH_BASELINE=1 (baseline).
+  static Isa pick_isa() {
 #ifdef SLOSH_SPH_AVX2
-    // SLOSH_SPH_BASELINE=1 forces the baseline build (to compare results
-    // bit for bit with a machine that has no AVX2).
-    if (const char* e = std::getenv("SLOSH_SPH_BASELINE"); e && *e && std::string(e) != "0") return false;
-    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    const bool avx512 = avx2 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+                        __builtin_cpu_supports("avx512dq");
+    if (const char* e = std::getenv("SLOSH_SPH_BASELINE"); e && *e && std::string(e) != "0") return Isa::Baseline;
+    if (const char* e = std::getenv("SLOSH_SPH_ISA"); e && *e) {
+      const std::string want(e);
+      if (want == "baseline") return Isa::Baseline;
+      if (want != "avx2" && want != "avx512")
+        throw std::invalid_argument("SLOSH_SPH_ISA: '" + want + "' is not one of baseline, avx2, avx512");
+      if (!(want == "avx2" ? avx2 : avx512))
+        throw std::invalid_argument("SLOSH_SPH_ISA: this processor cannot run the " + want + " build");
+      return want == "avx2" ? Isa::Avx2 : Isa::Avx512;
+    }
+    return avx512 ? Isa::Avx512 : avx2 ? Isa::Avx2 : Isa::Baseline;
 #else
-    return false;
+    if (const char* e = std::getenv("SLOSH_SPH_ISA"); e && *e && std::string(e) != "baseline")
+      throw std::invalid_argument("SLOSH_SPH_ISA: this build has only the baseline pair loop");
+    return Isa::Baseline;
 #endif
   }
   Kernel kernel_;
   Viscosity visc_;
-  bool avx2_;  // run the AVX2 build of the pair loop
+  Isa isa_;  // the build of the pair loop that runs
 };
 
 }  // namespace slosh::sph

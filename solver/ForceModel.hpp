@@ -131,7 +131,7 @@ class ForceModel {
   virtual std::string viscosity_name() const = 0;
   virtual Real support() const = 0;
   virtual Real W(Real r) const = 0;  ///< the kernel, for set-up and probes (not in pair loops)
-  /// The build of the pair loop that runs on this processor: "avx2+fma" or "baseline".
+  /// The build of the pair loop that runs on this processor: "avx512", "avx2+fma" or "baseline".
   virtual std::string instruction_set() const = 0;
 
   /// Pair sums over the cell-sorted sources: for every fluid source fills

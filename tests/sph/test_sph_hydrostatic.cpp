@@ -1,11 +1,14 @@
 // A tank at rest stays at rest and hydrostatic; liquid mass is exact.
 
 #include "SphTestSupport.hpp"
+#include "solver/EquationOfState.hpp"
 #include "solver/SphTank.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 using namespace slosh::sph;
@@ -92,4 +95,27 @@ TEST_CASE("SPH liquid mass is exactly the filled volume times the density and ne
   // Particle count and masses are constant: the sum is the same number, bit for bit.
   CHECK(tank.liquid_mass() == mass0);
   CHECK(tank.system().fluid().size() == 800u);
+}
+
+// The Tait equation and its inverse: density(pressure(rho)) returns rho to
+// rounding across the whole band a weakly compressible run allows and far
+// beyond it (the inverse takes a Newton path near rest and std::pow further
+// out; both must agree with the closed form rho0 (1 + P/B)^(1/7)).
+TEST_CASE("SPH Tait equation of state and its inverse agree to rounding for densities from 0.7 to 1.3 rho0", "[sph]") {
+  const TaitEquation eos(1000.0, 10.0);
+  const double B = 1000.0 * 10.0 * 10.0 / 7.0;
+  double worst_round_trip = 0, worst_closed_form = 0;
+  int samples = 0;
+  for (double rho = 700.0; rho <= 1300.0; rho += 0.0137, ++samples) {
+    const double p = eos.pressure(rho);
+    worst_round_trip = std::max(worst_round_trip, std::abs(eos.density(p) - rho) / rho);
+    const double closed = 1000.0 * std::pow(1.0 + p / B, 1.0 / 7.0);
+    worst_closed_form = std::max(worst_closed_form, std::abs(eos.density(p) - closed) / closed);
+  }
+  INFO(samples << " densities: round trip within " << worst_round_trip << ", closed form within "
+               << worst_closed_form);
+  CHECK(samples > 40000);
+  CHECK(worst_round_trip < 8.0 * std::numeric_limits<double>::epsilon());
+  CHECK(worst_closed_form < 4.0 * std::numeric_limits<double>::epsilon());
+  CHECK(eos.density(0.0) == 1000.0);
 }

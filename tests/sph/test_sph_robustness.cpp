@@ -214,45 +214,68 @@ TEST_CASE("SPH partner lists kept within the Verlet skin give the sums of a fres
   }
 }
 
-// On a processor with AVX2 the pair loop runs its AVX2 build; both builds
-// must give the same sums to rounding (SLOSH_SPH_BASELINE=1 picks the baseline).
-// On a processor without AVX2 and FMA (or with SLOSH_SPH_BASELINE already set)
-// both runs would be the baseline and the comparison empty: the test is then
-// skipped, and says so (a warning that CTest reports as a skipped test,
-// tests/CMakeLists.txt). Whether the processor has AVX2 is asked here, not of
-// the solver, so a solver that never picked its AVX2 build would fail.
-TEST_CASE("SPH pair loop gives the same motion in its baseline and its AVX2 build to rounding", "[sph]") {
-  const char* forced = std::getenv("SLOSH_SPH_BASELINE");
+// On a processor with AVX2 (AVX-512) the pair loop runs its AVX2 (AVX-512)
+// build; every build must give the same motion as the baseline to rounding
+// (SLOSH_SPH_ISA picks one). Builds this processor cannot run are skipped,
+// and say so (a warning that CTest reports as a skipped test,
+// tests/CMakeLists.txt, where none can be compared). Which builds the
+// processor has is asked here, not of the solver, so a solver that never
+// picked its best build would fail.
+TEST_CASE("SPH pair loop gives the same motion in its baseline AVX2 and AVX-512 builds to rounding", "[sph]") {
   const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  if (!avx2 || (forced && *forced && std::string(forced) != "0")) {
-    WARN("SLOSH_TEST_SKIPPED: " << (avx2 ? "SLOSH_SPH_BASELINE is set" : "this processor has no AVX2 and FMA")
-                                << ", so the pair loop runs only its baseline build: nothing to compare");
+  const bool avx512 = avx2 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+                      __builtin_cpu_supports("avx512dq");
+  for (const char* v : {"SLOSH_SPH_BASELINE", "SLOSH_SPH_ISA"})
+    if (const char* e = std::getenv(v); e && *e) {
+      WARN("SLOSH_TEST_SKIPPED: " << v << " is set, so the pair loop's build is fixed: nothing to compare");
+      return;
+    }
+  if (!avx2) {
+    WARN("SLOSH_TEST_SKIPPED: this processor has no AVX2 and FMA, so the pair loop runs only its baseline "
+         "build: nothing to compare");
     return;
   }
-  SphTank fast(sphtest::settings_from_yaml(violent_tank(1)));
-  setenv("SLOSH_SPH_BASELINE", "1", 1);
-  SphTank base(sphtest::settings_from_yaml(violent_tank(1)));
-  unsetenv("SLOSH_SPH_BASELINE");
-  CHECK(base.system().force_model().instruction_set() == "baseline");
-  REQUIRE(fast.system().force_model().instruction_set() == "avx2+fma");
-  shake(base, 10);  // a quarter period, ramping up
-  shake(fast, 10);
-  const ParticleArrays& a = base.system().fluid();
-  const ParticleArrays& b = fast.system().fluid();
-  REQUIRE(a.size() == b.size());
-  double dr = 0, dv = 0, drho = 0, v_max = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    dr = std::max(dr, std::hypot(a.y[i] - b.y[i], a.z[i] - b.z[i]));
-    dv = std::max(dv, std::hypot(a.vy[i] - b.vy[i], a.vz[i] - b.vz[i]));
-    drho = std::max(drho, std::abs(a.rho[i] - b.rho[i]));
-    v_max = std::max(v_max, std::hypot(a.vy[i], a.vz[i]));
+  {
+    SphTank best(sphtest::settings_from_yaml(violent_tank(1)));
+    CHECK(best.system().force_model().instruction_set() == (avx512 ? "avx512" : "avx2+fma"));
   }
-  INFO("after " << base.system().steps() << " steps: positions within " << dr << " m, velocities within " << dv
-                << " m/s (max speed " << v_max << "), densities within " << drho << " kg/m^3");
-  CHECK(v_max > 0.01);  // it moved
-  CHECK(dr < 1e-9 * base.system().h());
-  CHECK(dv < 1e-8 * v_max);
-  CHECK(drho < 1e-8 * 1000.0);
+  setenv("SLOSH_SPH_ISA", "baseline", 1);
+  SphTank base(sphtest::settings_from_yaml(violent_tank(1)));
+  CHECK(base.system().force_model().instruction_set() == "baseline");
+  shake(base, 10);  // a quarter period, ramping up
+  const ParticleArrays& a = base.system().fluid();
+  for (const std::string isa : {"avx2", "avx512"}) {
+    if (isa == "avx512" && !avx512) {
+      WARN("this processor has no AVX-512 F, VL and DQ: its build is not compared");
+      continue;
+    }
+    setenv("SLOSH_SPH_ISA", isa.c_str(), 1);
+    SphTank fast(sphtest::settings_from_yaml(violent_tank(1)));
+    REQUIRE(fast.system().force_model().instruction_set() == (isa == "avx2" ? "avx2+fma" : "avx512"));
+    shake(fast, 10);
+    const ParticleArrays& b = fast.system().fluid();
+    REQUIRE(a.size() == b.size());
+    double dr = 0, dv = 0, drho = 0, v_max = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      dr = std::max(dr, std::hypot(a.y[i] - b.y[i], a.z[i] - b.z[i]));
+      dv = std::max(dv, std::hypot(a.vy[i] - b.vy[i], a.vz[i] - b.vz[i]));
+      drho = std::max(drho, std::abs(a.rho[i] - b.rho[i]));
+      v_max = std::max(v_max, std::hypot(a.vy[i], a.vz[i]));
+    }
+    INFO(isa << " after " << base.system().steps() << " steps: positions within " << dr
+             << " m, velocities within " << dv << " m/s (max speed " << v_max << "), densities within " << drho
+             << " kg/m^3");
+    CHECK(v_max > 0.01);  // it moved
+    CHECK(dr < 1e-9 * base.system().h());
+    CHECK(dv < 1e-8 * v_max);
+    CHECK(drho < 1e-8 * 1000.0);
+  }
+  unsetenv("SLOSH_SPH_ISA");
+  // A build the processor lacks, or a typo, is refused by name.
+  setenv("SLOSH_SPH_ISA", "avx3", 1);
+  CHECK_THROWS_WITH(SphTank(sphtest::settings_from_yaml(violent_tank(1))),
+                    Catch::Contains("SLOSH_SPH_ISA") && Catch::Contains("avx3"));
+  unsetenv("SLOSH_SPH_ISA");
 }
 
 // A bad number is caught where it arises: the run stops with a TankModelError
