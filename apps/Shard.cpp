@@ -54,6 +54,45 @@ std::string freq_list(const std::vector<double>& omegas, const std::vector<std::
   for (std::size_t i : idx) s += (s.empty() ? "" : ", ") + num(omegas[i]);
   return s.empty() ? "none" : s;
 }
+
+// Parses the shard `all` read from `file` (a sweep's or a task command's):
+// its magic line (`what` names the kind in the message), format and byte
+// order, then the record by parse(reader), then nothing more. Every reading
+// error becomes a SceneError naming the file.
+template <std::size_t N, class Parse>
+void parse_shard(const std::string& file, const std::string& all, const char (&magic)[N], const char* what,
+                 Parse&& parse) {
+  if (all.compare(0, N - 1, magic) != 0) throw SceneError(file + ": not a slosh " + what);
+  const std::string body = all.substr(N - 1);
+  try {
+    ByteReader r(body, file);
+    if (r.u64() != kFormat) r.fail("written by another shard format");
+    if (r.u64() != kByteOrder) r.fail("written on a machine of another byte order");
+    parse(r);
+    if (!r.done()) r.fail("trailing bytes");
+  } catch (const SceneError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw SceneError(e.what());
+  }
+}
+
+// Shards 1..n each exactly once: a shard given twice is named with both its
+// files, the missing ones with what they hold (holds(k), for shard k/n).
+template <class Record, class Holds>
+void check_each_shard_once(const std::vector<Record>& shards, int n, Holds&& holds) {
+  std::map<int, const Record*> by_k;
+  for (const Record& b : shards) {
+    const auto [it, fresh] = by_k.emplace(b.spec.k, &b);
+    if (!fresh)
+      throw SceneError("shard " + std::to_string(b.spec.k) + "/" + std::to_string(b.spec.n) + " given twice: " +
+                       it->second->file + " and " + b.file);
+  }
+  std::string missing;
+  for (int k = 1; k <= n; ++k)
+    if (!by_k.count(k)) missing += "\n  shard " + std::to_string(k) + "/" + std::to_string(n) + ": " + holds(k);
+  if (!missing.empty()) throw SceneError("missing shards, nothing written:" + missing);
+}
 }  // namespace
 
 ShardSpec ShardSpec::parse(const std::string& text) {
@@ -270,12 +309,7 @@ bool read_task_shard_record(const std::string& dir, TaskShardRecord& rec) {
     all = ss.str();
   }
   if (rec.file.empty()) return false;  // a sweep's shard, or none (read_shard_record says so)
-  if (all.compare(0, sizeof kTaskMagic - 1, kTaskMagic) != 0) throw SceneError(rec.file + ": not a slosh shard");
-  const std::string body = all.substr(sizeof kTaskMagic - 1);
-  try {
-    ByteReader r(body, rec.file);
-    if (r.u64() != kFormat) r.fail("written by another shard format");
-    if (r.u64() != kByteOrder) r.fail("written on a machine of another byte order");
+  parse_shard(rec.file, all, kTaskMagic, "shard", [&](ByteReader& r) {
     rec.command = r.text();
     rec.version = r.text();
     rec.cwd = r.text();
@@ -294,12 +328,7 @@ bool read_task_shard_record(const std::string& dir, TaskShardRecord& rec) {
       rec.indices.push_back(r.u64());
       rec.results.push_back(r.text());
     }
-    if (!r.done()) r.fail("trailing bytes");
-  } catch (const SceneError&) {
-    throw;
-  } catch (const std::runtime_error& e) {
-    throw SceneError(e.what());
-  }
+  });
   if (rec.indices != shard_indices(rec.spec, rec.tasks))
     throw SceneError(rec.file + ": its tasks are not those of shard " + std::to_string(rec.spec.k) + "/" +
                      std::to_string(rec.spec.n));
@@ -318,7 +347,6 @@ std::vector<std::string> join_task_shards(const std::vector<TaskShardRecord>& sh
     throw SceneError(b.file + ": not a shard of the same " + a.command + " as " + a.file + ": " + what + " differs ('" +
                      x + "' against '" + y + "')");
   };
-  std::map<int, const TaskShardRecord*> by_k;
   for (const TaskShardRecord& b : shards) {
     if (b.command != a.command) differ(b, "the command", b.command, a.command);
     if (b.version != a.version) differ(b, "the slosh version", b.version, a.version);
@@ -326,20 +354,12 @@ std::vector<std::string> join_task_shards(const std::vector<TaskShardRecord>& sh
     if (b.scene_texts != a.scene_texts) differ(b, "the scenes' resolved text", join(b.words), join(a.words));
     if (b.spec.n != a.spec.n) differ(b, "the number of shards", std::to_string(b.spec.n), std::to_string(a.spec.n));
     if (b.tasks != a.tasks) differ(b, "the number of tasks", std::to_string(b.tasks), std::to_string(a.tasks));
-    const auto [it, fresh] = by_k.emplace(b.spec.k, &b);
-    if (!fresh)
-      throw SceneError("shard " + std::to_string(b.spec.k) + "/" + std::to_string(b.spec.n) + " given twice: " +
-                       it->second->file + " and " + b.file);
   }
-  std::string missing;
-  for (int k = 1; k <= a.spec.n; ++k)
-    if (!by_k.count(k)) {
-      std::string idx;
-      for (std::size_t i : shard_indices(ShardSpec{k, a.spec.n}, a.tasks)) idx += (idx.empty() ? "" : ", ") + std::to_string(i);
-      missing += "\n  shard " + std::to_string(k) + "/" + std::to_string(a.spec.n) + ": tasks " +
-                 (idx.empty() ? "none" : idx);
-    }
-  if (!missing.empty()) throw SceneError("missing shards, nothing written:" + missing);
+  check_each_shard_once(shards, a.spec.n, [&](int k) {
+    std::string idx;
+    for (std::size_t i : shard_indices(ShardSpec{k, a.spec.n}, a.tasks)) idx += (idx.empty() ? "" : ", ") + std::to_string(i);
+    return "tasks " + (idx.empty() ? std::string("none") : idx);
+  });
   std::vector<std::string> out(a.tasks);
   for (const TaskShardRecord& b : shards)
     for (std::size_t j = 0; j < b.indices.size(); ++j) out[b.indices[j]] = b.results[j];
@@ -353,13 +373,7 @@ ShardRecord read_shard_record(const std::string& dir) {
   if (!in) throw SceneError(rec.file + ": cannot read (not the output folder of slosh sweep --shard?)");
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string all = ss.str();
-  if (all.compare(0, sizeof kMagic - 1, kMagic) != 0) throw SceneError(rec.file + ": not a slosh sweep shard");
-  const std::string body = all.substr(sizeof kMagic - 1);
-  try {
-    ByteReader r(body, rec.file);
-    if (r.u64() != kFormat) r.fail("written by another shard format");
-    if (r.u64() != kByteOrder) r.fail("written on a machine of another byte order");
+  parse_shard(rec.file, ss.str(), kMagic, "sweep shard", [&](ByteReader& r) {
     rec.version = r.text();
     rec.scene_path = r.text();
     rec.cwd = r.text();
@@ -376,12 +390,7 @@ ShardRecord read_shard_record(const std::string& dir) {
       rec.indices.push_back(r.u64());
       rec.points.push_back(read_point(r));
     }
-    if (!r.done()) r.fail("trailing bytes");
-  } catch (const SceneError&) {
-    throw;
-  } catch (const std::runtime_error& e) {
-    throw SceneError(e.what());
-  }
+  });
   if (rec.indices != shard_indices(rec.spec, rec.all_omegas.size()))
     throw SceneError(rec.file + ": its frequencies are not those of shard " + std::to_string(rec.spec.k) + "/" +
                      std::to_string(rec.spec.n));
@@ -395,7 +404,6 @@ std::vector<SweepPoint> join_shards(const std::vector<ShardRecord>& shards) {
     throw SceneError(b.file + ": not a shard of the same sweep as " + a.file + ": " + what + " differs ('" + x +
                      "' against '" + y + "')");
   };
-  std::map<int, const ShardRecord*> by_k;
   for (const ShardRecord& b : shards) {
     if (b.version != a.version) differ(b, "the slosh version", b.version, a.version);
     if (b.scene_text != a.scene_text) differ(b, "the scene's resolved text", b.scene_path, a.scene_path);
@@ -407,19 +415,10 @@ std::vector<SweepPoint> join_shards(const std::vector<ShardRecord>& shards) {
     if (b.all_omegas.size() != a.all_omegas.size() ||
         std::memcmp(b.all_omegas.data(), a.all_omegas.data(), a.all_omegas.size() * sizeof(double)) != 0)
       differ(b, "the frequency list", "", "");
-    const auto [it, fresh] = by_k.emplace(b.spec.k, &b);
-    if (!fresh)
-      throw SceneError("shard " + std::to_string(b.spec.k) + "/" + std::to_string(b.spec.n) + " given twice: " +
-                       it->second->file + " and " + b.file);
   }
-  std::string missing;
-  for (int k = 1; k <= a.spec.n; ++k)
-    if (!by_k.count(k)) {
-      const ShardSpec s{k, a.spec.n};
-      missing += "\n  shard " + std::to_string(k) + "/" + std::to_string(a.spec.n) + ": omega " +
-                 freq_list(a.all_omegas, shard_indices(s, a.all_omegas.size()));
-    }
-  if (!missing.empty()) throw SceneError("missing shards, nothing written:" + missing);
+  check_each_shard_once(shards, a.spec.n, [&](int k) {
+    return "omega " + freq_list(a.all_omegas, shard_indices(ShardSpec{k, a.spec.n}, a.all_omegas.size()));
+  });
   std::vector<SweepPoint> out(a.all_omegas.size());
   for (const ShardRecord& b : shards)
     for (std::size_t j = 0; j < b.indices.size(); ++j) out[b.indices[j]] = b.points[j];
