@@ -8,6 +8,7 @@
 //
 //   build-sw/benchmarks/shallow_water_bench [repeats]
 
+#include "benchmarks/BenchOptions.hpp"
 #include "shallowwater/ShallowWaterScene.hpp"
 #include "shipdynamics/Scene.hpp"
 #include "shipdynamics/Sweep.hpp"
@@ -23,7 +24,15 @@
 using namespace slosh;
 
 int main(int argc, char** argv) {
-  const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
+  int repeats = 3;
+  try {
+    if (argc > 2) throw std::invalid_argument("expected at most one argument, the repeats");
+    if (argc > 1) repeats = bench::option_integer("repeats", argv[1]);
+    if (repeats < 1) throw std::invalid_argument("repeats: expected at least 1, got " + std::to_string(repeats));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "shallow_water_bench: %s\n", e.what());
+    return 2;
+  }
   const TankRegistry reg = {{"none", no_tank_type()}, {"shallow_water", shallow_water_tank_type()}};
   const std::vector<int> cells = {25, 50, 100, 200, 400};
   std::vector<std::vector<double>> amp(cells.size());

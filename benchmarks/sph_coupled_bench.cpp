@@ -13,6 +13,7 @@
 // --set changes tank.sph.KEY for every row; each --variant adds, for every
 // particle count, a row with those tank.sph keys changed (e.g. courant=0.3).
 
+#include "benchmarks/BenchOptions.hpp"
 #include "shipdynamics/Scene.hpp"
 #include "shipdynamics/SteadyState.hpp"
 #include "solver/SphScene.hpp"
@@ -84,15 +85,16 @@ int main(int argc, char** argv) {
     int threads = 0, periods = 0, reference = -1;
     Changes common;
     std::vector<Changes> variants = {{}};
-    for (int i = 2; i + 1 < argc; i += 2) {
-      const std::string k = argv[i], v = argv[i + 1];
-      if (k == "--omega") omega = std::atof(v.c_str());
-      else if (k == "--particles") for (const std::string& n : split(v, ',')) particles.push_back(std::atoi(n.c_str()));
-      else if (k == "--threads") threads = std::atoi(v.c_str());
-      else if (k == "--periods") periods = std::atoi(v.c_str());
+    using slosh::bench::option_integer;
+    for (int i = 2; i < argc; i += 2) {
+      const std::string k = argv[i], v = slosh::bench::option_value(argc, argv, i);
+      if (k == "--omega") omega = slosh::bench::option_number(k, v);
+      else if (k == "--particles") for (const std::string& n : split(v, ',')) particles.push_back(option_integer(k, n));
+      else if (k == "--threads") threads = option_integer(k, v);
+      else if (k == "--periods") periods = option_integer(k, v);
       else if (k == "--set") for (auto& c : parse_changes(v)) common.push_back(c);
       else if (k == "--variant") variants.push_back(parse_changes(v));
-      else if (k == "--reference") reference = std::atoi(v.c_str());
+      else if (k == "--reference") reference = option_integer(k, v);
       else throw std::runtime_error("unknown option " + k);
     }
     if (!(omega > 0)) throw std::runtime_error("give --omega");

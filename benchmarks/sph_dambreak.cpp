@@ -13,6 +13,7 @@
 // fronts, their relative difference, the Ritter front a + 2 t sqrt(g H)),
 // and prints a summary. a, H: the column's width and height.
 
+#include "benchmarks/BenchOptions.hpp"
 #include "benchmarks/RigSphScene.hpp"
 #include "shipdynamics/SceneSection.hpp"
 #include "solver/SphScene.hpp"
@@ -62,16 +63,17 @@ int main(int argc, char** argv) {
     YAML::Node sph = root["tank"]["sph"];
     std::string data = "validation/data/dambreak_front_koshizuka_oka_1996.csv", out;
     double interval = 0.005;
-    for (int i = 2; i + 1 < argc; i += 2) {
-      const std::string k = argv[i], v = argv[i + 1];
+    using slosh::bench::option_number;
+    for (int i = 2; i < argc; i += 2) {
+      const std::string k = argv[i], v = slosh::bench::option_value(argc, argv, i);
       if (k == "--walls") {
         sph["walls"] = v;
         if (v != "dynamic" && v != "mdbc" && v != "adami") sph.remove("boundary_layers");
       } else if (k == "--spacing") {
         sph.remove("particles");
-        sph["spacing"] = std::stod(v);
+        sph["spacing"] = option_number(k, v);
       } else if (k == "--data") data = v;
-      else if (k == "--interval") interval = std::stod(v);
+      else if (k == "--interval") interval = option_number(k, v);
       else if (k == "--out") out = v;
       else throw std::runtime_error("unknown option " + k);
     }
@@ -87,22 +89,9 @@ int main(int argc, char** argv) {
 
     // The measurements: time_s, front_x_m.
     std::vector<double> te, xe;
-    {
-      std::ifstream in(data);
-      if (!in) throw std::runtime_error("cannot read " + data);
-      std::string line;
-      bool header = false;
-      while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#') continue;
-        if (!header) {
-          header = true;
-          continue;
-        }
-        const auto comma = line.find(',');
-        te.push_back(std::stod(line.substr(0, comma)));
-        xe.push_back(std::stod(line.substr(comma + 1)));
-      }
-    }
+    const slosh::NumberTable measured = slosh::read_number_table(data, {"time_s", "front_x_m"}, "--data");
+    for (const std::vector<double>& row : measured.rows) te.push_back(row[0]), xe.push_back(row[1]);
+    if (te.empty()) throw std::runtime_error(data + ": no measurements");
     const double t_end = te.back() + interval;
 
     slosh::sph::SphTank t(set);

@@ -13,6 +13,7 @@
 // --walls replaces the scene's wall kind (its own keys removed);
 // --settling adds (or with 0 removes) the settling phase.
 
+#include "benchmarks/BenchOptions.hpp"
 #include "benchmarks/RigSphScene.hpp"
 #include "shipdynamics/SceneSection.hpp"
 #include "solver/SphScene.hpp"
@@ -40,20 +41,21 @@ int main(int argc, char** argv) {
     YAML::Node root = YAML::LoadFile(path);
     YAML::Node sph = root["tank"]["sph"];
     double duration = 20.0, interval = 0.05;
-    for (int i = 2; i + 1 < argc; i += 2) {
-      const std::string k = argv[i], v = argv[i + 1];
-      if (k == "--duration") duration = std::stod(v);
-      else if (k == "--interval") interval = std::stod(v);
+    using slosh::bench::option_number;
+    for (int i = 2; i < argc; i += 2) {
+      const std::string k = argv[i], v = slosh::bench::option_value(argc, argv, i);
+      if (k == "--duration") duration = option_number(k, v);
+      else if (k == "--interval") interval = option_number(k, v);
       else if (k == "--walls") {
         sph["walls"] = v;
         if (v != "dynamic" && v != "mdbc" && v != "adami") sph.remove("boundary_layers");
       } else if (k == "--particles") {
         sph.remove("spacing");
-        sph["particles"] = std::stoi(v);
+        sph["particles"] = slosh::bench::option_integer(k, v);
       } else if (k == "--settling") {
-        if (std::stod(v) > 0) sph["settling"]["duration"] = std::stod(v);
+        if (option_number(k, v) > 0) sph["settling"]["duration"] = option_number(k, v);
         else sph.remove("settling");
-      } else if (k == "--damping-time") sph["settling"]["damping_time"] = std::stod(v);
+      } else if (k == "--damping-time") sph["settling"]["damping_time"] = option_number(k, v);
       else throw std::runtime_error("unknown option " + k);
     }
     std::optional<slosh::bench::RigSphScene> rig = slosh::bench::read_rig_sph_scene(root, path);

@@ -11,6 +11,7 @@
 // --evaluations-only K times K force evaluations of the initial state and
 // nothing else (a profiling aid for the pair loop; the state does not move).
 
+#include "benchmarks/BenchOptions.hpp"
 #include "benchmarks/RigSphScene.hpp"
 #include "shipdynamics/SceneSection.hpp"
 #include "solver/SphScene.hpp"
@@ -46,11 +47,13 @@ int main(int argc, char** argv) {
     YAML::Node root = YAML::LoadFile(path);
     double duration = 0;
     int pair_loop_only = 0;
-    for (int i = 2; i + 1 < argc; i += 2) {
-      const std::string k = argv[i], v = argv[i + 1];
-      if (k == "--duration") duration = std::atof(v.c_str());
-      else if (k == "--evaluations-only") pair_loop_only = std::atoi(v.c_str());
-      else if (k == "--threads") root["tank"]["sph"]["threads"] = std::atoi(v.c_str());
+    using slosh::bench::option_integer;
+    using slosh::bench::option_number;
+    for (int i = 2; i < argc; i += 2) {
+      const std::string k = argv[i], v = slosh::bench::option_value(argc, argv, i);
+      if (k == "--duration") duration = option_number(k, v);
+      else if (k == "--evaluations-only") pair_loop_only = option_integer(k, v);
+      else if (k == "--threads") root["tank"]["sph"]["threads"] = option_integer(k, v);
       else if (k == "--walls") {
         root["tank"]["sph"]["walls"] = v;
         if (v != "dynamic") root["tank"]["sph"].remove("boundary_layers");  // the peer scene's 1 row is for DBC; mdbc and adami take their own default
@@ -59,9 +62,9 @@ int main(int argc, char** argv) {
         if (v != "delta") root["tank"]["sph"].remove("delta");
       } else if (k == "--particles") {
         root["tank"]["sph"].remove("spacing");
-        root["tank"]["sph"]["particles"] = std::atoi(v.c_str());
+        root["tank"]["sph"]["particles"] = option_integer(k, v);
       } else if (k == "--skin")
-        root["tank"]["sph"]["neighbour_skin"] = std::atof(v.c_str());
+        root["tank"]["sph"]["neighbour_skin"] = option_number(k, v);
       else throw std::runtime_error("unknown option " + k);
     }
     std::optional<slosh::bench::RigSphScene> rig = slosh::bench::read_rig_sph_scene(root, path);

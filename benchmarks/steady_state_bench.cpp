@@ -21,6 +21,7 @@
 // would have stopped, and what each reports there, against the last 3 of
 // the N periods (an early-stopped run is this run's prefix, bit for bit).
 
+#include "benchmarks/BenchOptions.hpp"
 #include "multimodal/MultimodalScene.hpp"
 #include "shipdynamics/PeriodicOrbit.hpp"
 #include "shipdynamics/Scene.hpp"
@@ -202,19 +203,25 @@ int main(int argc, char** argv) {
   int max_periods = 2000, replay_periods = 0;
   bool scan = false, timing = false;
   std::vector<double> omegas;
-  for (int i = 2; i < argc; i += 2) {
-    const std::string k = argv[i];
-    if (k == "--warmup-scan" || k == "--sweep-timing") {
-      (k == "--warmup-scan" ? scan : timing) = true, --i;
-      continue;
+  try {
+    for (int i = 2; i < argc; i += 2) {
+      const std::string k = argv[i];
+      if (k == "--warmup-scan" || k == "--sweep-timing") {
+        (k == "--warmup-scan" ? scan : timing) = true, --i;
+        continue;
+      }
+      const std::string v = bench::option_value(argc, argv, i);
+      if (k == "--max-periods") max_periods = bench::option_integer(k, v);
+      else if (k == "--replay") replay_periods = bench::option_integer(k, v);
+      else if (k == "--omega") {
+        std::stringstream ss(v);
+        for (std::string w; std::getline(ss, w, ',');) omegas.push_back(bench::option_number(k, w));
+      } else
+        throw std::invalid_argument("unknown option " + k);
     }
-    if (i + 1 >= argc) break;
-    if (k == "--max-periods") max_periods = std::atoi(argv[i + 1]);
-    else if (k == "--replay") replay_periods = std::atoi(argv[i + 1]);
-    else if (k == "--omega") {
-      std::stringstream ss(argv[i + 1]);
-      for (std::string w; std::getline(ss, w, ',');) omegas.push_back(std::stod(w));
-    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "steady_state_bench: %s\n", e.what());
+    return 2;
   }
   const TankRegistry tanks = {
       {"none", no_tank_type()}, {"multimodal", multimodal_tank_type()}, {"sph", sph_tank_type()}};
