@@ -14,7 +14,7 @@ threads=${*:-1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16}
 echo "# thread scaling, $(date -u), $build, $scene --duration $duration; $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
 for t in $threads; do
   r=$("$build/benchmarks/sph_throughput" "$scene" --duration "$duration" --threads "$t")
-  [ "$t" = 1 ] && echo "$r" | grep -E "^(fluid \+ wall|pair-loop bands)"
+  [ "$t" = 1 ] && echo "$r" | grep -E "^(fluid \+ wall|pair-loop bands|pair loop build)"
   wall=$(echo "$r" | sed -n 's/^wall time *\([0-9.]*\) s/\1/p')
   cpu=$(echo "$r" | sed -n 's/^processor time (all thr.) *\([0-9.]*\) s.*/\1/p')
   steps=$(echo "$r" | sed -n 's/^steps *\([0-9]*\)/\1/p')
