@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "apps/Commands.hpp"
+#include "benchmarks/BenchOptions.hpp"
 #include "ship/TestShips.hpp"
 #include "shipdynamics/Scene.hpp"
 #include "shipdynamics/SceneSection.hpp"
@@ -383,4 +384,23 @@ TEST_CASE("MutatedShippedScenesAreRefusedOrLoadFinite", "[scene][fuzz]") {
   WARN("fuzz (seed " << seed << "): " << tally.loaded << " loaded, " << tally.refused << " refused, " << wall << " s");
   CHECK(tally.refused > tally.loaded / 4);  // the mutations do reach the checks
   CHECK(wall < 120.0);
+}
+
+// The benchmark programs' options (benchmarks/BenchOptions.hpp): a value is
+// taken whole or refused with the option named, never read as 0 or cut short.
+TEST_CASE("BenchmarkOptionsTakeWholeNumbersOrNameTheOption", "[scene][strict]") {
+  using slosh::bench::option_integer;
+  using slosh::bench::option_number;
+  CHECK(option_number("--duration", "0.3") == 0.3);
+  CHECK(option_number("--skin", "-2.5e-1") == -0.25);
+  CHECK(option_integer("--threads", "16") == 16);
+  for (const char* bad : {"2x", "0,3", "", " 1", "1 ", "inf", "nan", "0x10", "1e400"})
+    CHECK_THROWS_WITH(option_number("--duration", bad),
+                      Catch::Contains("--duration") && Catch::Contains(std::string("'") + bad + "'"));
+  for (const char* bad : {"2.0", "1e3", "3x", "", "99999999999"})
+    CHECK_THROWS_WITH(option_integer("--threads", bad),
+                      Catch::Contains("--threads") && Catch::Contains(std::string("'") + bad + "'"));
+  char prog[] = "bench", opt[] = "--threads";
+  char* argv[] = {prog, opt};
+  CHECK_THROWS_WITH(slosh::bench::option_value(2, argv, 1), Catch::Contains("--threads") && Catch::Contains("value"));
 }
