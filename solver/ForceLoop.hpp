@@ -19,6 +19,7 @@
 // Pi_ab only between fluid particles (walls are free-slip); R_ab the
 // tensile correction (TensileCorrection.hpp).
 
+#include "shipdynamics/Errors.hpp"
 #include "solver/ForceModel.hpp"
 
 #include <algorithm>
@@ -26,7 +27,6 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <stdexcept>
 #include <string>
 #include <type_traits>
 
@@ -604,15 +604,15 @@ class ForceLoop final : public ForceModel {
       const std::string want(e);
       if (want == "baseline") return Isa::Baseline;
       if (want != "avx2" && want != "avx512")
-        throw std::invalid_argument("SLOSH_SPH_ISA: '" + want + "' is not one of baseline, avx2, avx512");
+        throw SceneError("environment variable SLOSH_SPH_ISA: '" + want + "' is not one of baseline, avx2, avx512");
       if (!(want == "avx2" ? avx2 : avx512))
-        throw std::invalid_argument("SLOSH_SPH_ISA: this processor cannot run the " + want + " build");
+        throw SceneError("environment variable SLOSH_SPH_ISA: this processor cannot run the " + want + " build");
       return want == "avx2" ? Isa::Avx2 : Isa::Avx512;
     }
     return avx512 ? Isa::Avx512 : avx2 ? Isa::Avx2 : Isa::Baseline;
 #else
     if (const char* e = std::getenv("SLOSH_SPH_ISA"); e && *e && std::string(e) != "baseline")
-      throw std::invalid_argument("SLOSH_SPH_ISA: this build has only the baseline pair loop");
+      throw SceneError("environment variable SLOSH_SPH_ISA: this build has only the baseline pair loop");
     return Isa::Baseline;
 #endif
   }
