@@ -211,6 +211,15 @@ double Solver::step(double t_end, const sph::MotionInterval& motion) {
     for (int i = 0; i < n; ++i)
       if (hh[i] <= set_.dry_depth) qq[i] = 0.0;
   };
+  // The first stage of both SSP schemes: U1 = U + dt L(U), then L(U1) at t0 + dt.
+  auto euler_stage = [&]() {
+    for (int i = 0; i < n; ++i) {
+      h1_[i] = h[i] + dt * dh_[i];
+      q1_[i] = q[i] + dt * dq_[i];
+    }
+    dry_out(h1_, q1_);
+    rhs(h1_, q1_, motion.at(t0 + dt, set_.g), dh_, dq_);
+  };
   if (set_.rk_order == 1) {
     for (int i = 0; i < n; ++i) {
       h[i] += dt * dh_[i];
@@ -219,12 +228,7 @@ double Solver::step(double t_end, const sph::MotionInterval& motion) {
     dry_out(h, q);
   } else if (set_.rk_order == 2) {
     // SSP-RK2 (Heun): U1 = U + dt L(U); U = (U + U1 + dt L(U1)) / 2.
-    for (int i = 0; i < n; ++i) {
-      h1_[i] = h[i] + dt * dh_[i];
-      q1_[i] = q[i] + dt * dq_[i];
-    }
-    dry_out(h1_, q1_);
-    rhs(h1_, q1_, motion.at(t0 + dt, set_.g), dh_, dq_);
+    euler_stage();
     for (int i = 0; i < n; ++i) {
       h[i] = 0.5 * (h[i] + h1_[i] + dt * dh_[i]);
       q[i] = 0.5 * (q[i] + q1_[i] + dt * dq_[i]);
@@ -232,12 +236,7 @@ double Solver::step(double t_end, const sph::MotionInterval& motion) {
     dry_out(h, q);
   } else {
     // SSP-RK3 (Shu & Osher 1988).
-    for (int i = 0; i < n; ++i) {
-      h1_[i] = h[i] + dt * dh_[i];
-      q1_[i] = q[i] + dt * dq_[i];
-    }
-    dry_out(h1_, q1_);
-    rhs(h1_, q1_, motion.at(t0 + dt, set_.g), dh_, dq_);
+    euler_stage();
     for (int i = 0; i < n; ++i) {
       h1_[i] = 0.75 * h[i] + 0.25 * (h1_[i] + dt * dh_[i]);
       q1_[i] = 0.75 * q[i] + 0.25 * (q1_[i] + dt * dq_[i]);
