@@ -13,6 +13,7 @@
 #   benchmarks/sph_stress_suite.sh --list            the runs
 #   benchmarks/sph_stress_suite.sh RUN [RUN..]       these runs
 #   benchmarks/sph_stress_suite.sh all               every run (90)
+#   benchmarks/sph_stress_suite.sh --rescore         the table scored again from the run folders
 #
 # Options (environment): SLOSH (default build/apps/slosh), OUT (default
 # benchmarks/results/sph_stress), PERIODS (override every run's period
@@ -30,6 +31,43 @@ OUT=${OUT:-benchmarks/results/sph_stress}
 NB=${NB:-1200}
 NC=${NC:-800}
 
+# One row of the table for the run in folder $1 (arguments: dir run tank
+# amplitude ratio courant periods particles wall_s), from its forced.csv,
+# forced.h5 and log.
+score_run() {
+  python3 - "$@" <<'EOF'
+import csv, os, re, subprocess, sys
+d, run, tank, a, ratio, c, periods, n, wall = sys.argv[1:]
+def last(name):
+    try:
+        txt = subprocess.run(["h5dump", "-d", "/omega_00/" + name, d + "/forced.h5"], capture_output=True, text=True).stdout
+        body = txt.split("DATA {", 1)[1].split("}", 1)[0]
+        vals = re.findall(r"[-+0-9.eE]+(?=[,\s])", re.sub(r"\(\d+\):", " ", body))
+        return str(int(float(vals[-1])))
+    except Exception:
+        return "nan"
+failed, moment, msg = "1", "nan", ""
+try:
+    # (the table's comment lines, e.g. "# warning: ... repaired", come first)
+    row = next(csv.DictReader(line for line in open(d + "/forced.csv") if not line.startswith("#")))
+    failed, moment = row["failed"], row["moment_amplitude"]
+except Exception:
+    msg = "no forced.csv"
+log = open(d + "/log.txt", errors="replace").read()
+m = re.search(r"SPH tank: particle \d+ [^\n]*", log)  # the stop (not the repairs warning)
+if failed == "0" and not msg:
+    outcome = "completed"
+elif m and "max_repairs_per_period" in m.group(0) and ", step " in m.group(0) and " at t = " in m.group(0):
+    outcome, msg = "stopped_repairs", m.group(0)
+else:
+    outcome = "FAILED"
+    msg = msg or (m.group(0) if m else (log.strip().splitlines() or ["?"])[-1])
+msg = msg.replace(",", ";").replace('"', "'")[:400]
+print(",".join([run, tank, a, ratio, c, periods, n, outcome, last("tank_sph_repairs"), last("tank_sph_excluded"),
+                moment, wall, msg]))
+EOF
+}
+
 runs=()
 for tank in tankB case2; do
   for a in 2 6 10; do
@@ -40,6 +78,19 @@ for tank in tankB case2; do
 done
 if [[ $# -eq 0 || "$1" == "--list" ]]; then
   printf '%s\n' "${runs[@]}"
+  exit 0
+fi
+if [[ "$1" == "--rescore" ]]; then
+  # Every row of OUT/outcomes.csv scored again from its run's folder (its
+  # wall time kept), e.g. after a fix of the scoring; the table replaced whole.
+  table=$OUT/outcomes.csv
+  tmp=$(mktemp "$OUT/outcomes.csv.XXXXXX")
+  head -1 "$table" > "$tmp"
+  tail -n +2 "$table" | while IFS=, read -r run tank a ratio c periods n outcome repairs excluded moment wall msg; do
+    score_run "$OUT/$run" "$run" "$tank" "$a" "$ratio" "$c" "$periods" "$n" "$wall" >> "$tmp"
+  done
+  mv "$tmp" "$table"
+  cat "$table"
   exit 0
 fi
 [[ "$1" == "all" ]] && set -- "${runs[@]}"
@@ -78,35 +129,6 @@ EOF
   start=$(date +%s.%N)
   nice "$SLOSH" forced "$dir/scene.yaml" --out "$dir" > "$dir/log.txt" 2>&1 || true
   wall=$(python3 -c "import time; print(round(time.time() - $start, 1))")
-  python3 - "$dir" "$run" "$tank" "$a" "$ratio" "$c" "$periods" "$n" "$wall" >> "$table" <<'EOF'
-import csv, os, re, subprocess, sys
-d, run, tank, a, ratio, c, periods, n, wall = sys.argv[1:]
-def last(name):
-    try:
-        txt = subprocess.run(["h5dump", "-d", "/omega_00/" + name, d + "/forced.h5"], capture_output=True, text=True).stdout
-        body = txt.split("DATA {", 1)[1].split("}", 1)[0]
-        vals = re.findall(r"[-+0-9.eE]+(?=[,\s])", re.sub(r"\(\d+\):", " ", body))
-        return str(int(float(vals[-1])))
-    except Exception:
-        return "nan"
-failed, moment, msg = "1", "nan", ""
-try:
-    row = next(csv.DictReader(open(d + "/forced.csv")))
-    failed, moment = row["failed"], row["moment_amplitude"]
-except Exception:
-    msg = "no forced.csv"
-log = open(d + "/log.txt", errors="replace").read()
-m = re.search(r"SPH tank: particle[^\n]*", log)
-if failed == "0" and not msg:
-    outcome = "completed"
-elif m and "max_repairs_per_period" in m.group(0) and ", step " in m.group(0) and " at t = " in m.group(0):
-    outcome, msg = "stopped_repairs", m.group(0)
-else:
-    outcome = "FAILED"
-    msg = msg or (m.group(0) if m else (log.strip().splitlines() or ["?"])[-1])
-msg = msg.replace(",", ";").replace('"', "'")[:400]
-print(",".join([run, tank, a, ratio, c, periods, n, outcome, last("tank_sph_repairs"), last("tank_sph_excluded"),
-                moment, wall, msg]))
-EOF
+  score_run "$dir" "$run" "$tank" "$a" "$ratio" "$c" "$periods" "$n" "$wall" >> "$table"
   tail -1 "$table"
 done
