@@ -8,6 +8,7 @@
 #include "apps/Commands.hpp"
 #include "apps/ResultFiles.hpp"
 #include "apps/Shard.hpp"
+#include "apps/Signals.hpp"
 #include "shipdynamics/SweepRecord.hpp"
 #include "shipdynamics/RollEquation.hpp"
 #include "shipdynamics/Sweep.hpp"
@@ -293,6 +294,7 @@ int cmd_design(const Args& a) {
     TaskSplit split(a, "design", cands.size(), {"fill-depths", "breadths", "model", "confirm", "omega"});
     const std::vector<std::string> texts = {base_text};
     split.check_scenes(texts);
+    const InterruptGuard guard("design");  // a signal: temporaries removed, exit 128 + signal
     const auto t0 = std::chrono::steady_clock::now();
     std::mutex io;
     std::size_t done = 0;

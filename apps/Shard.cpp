@@ -4,6 +4,7 @@
 #include "shipdynamics/Errors.hpp"
 #include "shipdynamics/SweepRecord.hpp"
 #ifdef SLOSH_HAVE_MPI
+#include "apps/Signals.hpp"
 #include "shipdynamics/TaskFarm.hpp"
 #endif
 #include "slosh_commit.h"  // SLOSH_COMMIT, generated at every build (cmake/commit.cmake)
@@ -120,6 +121,7 @@ SweepSplit::SweepSplit(const Args& a, const std::vector<double>& omegas)
     if (shard_) throw UsageError("--shard and an MPI launch (mpirun, srun) do not go together: use one");
     farm_ = true;
     set_sweep_source(make_task_farm());
+    set_interrupt_report(unfinished_tasks_report);
   }
 #endif
   if (!shard_) return;
@@ -205,6 +207,7 @@ TaskSplit::TaskSplit(const Args& a, const std::string& command, std::size_t task
   if (mpi_launched()) {
     if (shard_) throw UsageError("--shard and an MPI launch (mpirun, srun) do not go together: use one");
     mode_ = Mode::Farm;
+    set_interrupt_report(unfinished_tasks_report);
     return;
   }
 #endif

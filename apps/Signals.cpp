@@ -34,6 +34,10 @@ std::function<std::string(int)>& handler() {
   static std::function<std::string(int)> h;
   return h;
 }
+std::function<std::string()>& report() {
+  static std::function<std::string()> r;
+  return r;
+}
 
 std::atomic<int> g_signal{0};
 std::atomic<bool> g_stop{false};
@@ -57,6 +61,11 @@ const char* signal_name(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGT
   std::string kept;
   {
     std::lock_guard<std::mutex> lock(handler_mutex());
+    if (report()) {
+      const std::string r = report()();
+      std::fputs(r.c_str(), stderr);
+      std::fflush(stderr);
+    }
     if (handler()) {
       try {
         kept = handler()(sig);
@@ -127,6 +136,11 @@ InterruptGuard::~InterruptGuard() {
   const int sig = sigtimedwait(&set, nullptr, &now);
   if (sig > 0) handle(sig);
   pthread_sigmask(SIG_SETMASK, &g_old_mask, nullptr);
+}
+
+void set_interrupt_report(std::function<std::string()> r) {
+  std::lock_guard<std::mutex> lock(handler_mutex());
+  report() = std::move(r);
 }
 
 void InterruptGuard::on_interrupt(std::function<std::string(int)> h) {

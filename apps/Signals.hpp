@@ -24,6 +24,11 @@ void remove_cleanup(const std::string& path);
 /// waits until the set is complete. Recursive.
 std::recursive_mutex& publish_mutex();
 
+/// Text printed first when a signal ends the command (the MPI task farm's
+/// list of the tasks rank 0 never received); an empty function or text
+/// prints nothing. Called on the guard's thread.
+void set_interrupt_report(std::function<std::string()> report);
+
 /// The signal that arrived (0: none yet).
 int interrupt_signal();
 

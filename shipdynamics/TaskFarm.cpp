@@ -4,7 +4,7 @@
 #include "shipdynamics/SweepRecord.hpp"
 
 #include <mpi.h>
-#include <unistd.h>
+#include <signal.h>
 
 #include <atomic>
 #include <chrono>
@@ -101,27 +101,11 @@ std::exception_ptr error_of(std::uint64_t kind, const std::string& text, int ran
   }
 }
 
-// What rank 0 prints if it is told to stop (mpirun or srun ending the job
-// after a rank died) before every frequency came back: kept ready, as text,
-// for the signal handler, which may only write(2) it.
-char g_report[2][1 << 16];
-std::atomic<int> g_report_len[2];
-std::atomic<int> g_report_cur{-1};
-
-struct sigaction g_old_term {}, g_old_int {};
-
-/// Writes the report, then hands the signal on to what was there before
-/// (the command's interrupt handling, or the default: the process ends).
-extern "C" void report_and_pass_on(int sig) {
-  const int c = g_report_cur.load();
-  if (c >= 0) {
-    const ssize_t ignored = write(STDERR_FILENO, g_report[c], static_cast<std::size_t>(g_report_len[c].load()));
-    (void)ignored;
-  }
-  g_report_cur = -1;
-  sigaction(sig, sig == SIGTERM ? &g_old_term : &g_old_int, nullptr);
-  kill(getpid(), sig);
-}
+// What rank 0 reports if it is told to stop (mpirun or srun ending the job
+// after a rank died) before every task came back; read by the command's
+// interrupt handling (unfinished_tasks_report), which prints it.
+std::mutex g_report_mutex;
+std::string g_report;
 
 /// A worker: asks for a task, runs it, sends its bytes back, until told to stop.
 void serve(std::size_t n, const TaskRunner& run) {
@@ -168,22 +152,13 @@ std::vector<std::string> farm(std::size_t n, const TaskRunner& run, const TaskPr
         s += "\n  " + describe(i) + b;
       }
     s += "\n";
-    const int slot = g_report_cur.load() == 0 ? 1 : 0;
-    const std::size_t len = std::min(s.size(), sizeof g_report[slot]);
-    std::memcpy(g_report[slot], s.data(), len);
-    g_report_len[slot] = static_cast<int>(len);
-    g_report_cur = slot;
+    std::lock_guard<std::mutex> lock(g_report_mutex);
+    g_report = std::move(s);
   };
   {
     std::lock_guard<std::mutex> lock(m);
     update_report();
   }
-  struct sigaction act {};
-  act.sa_handler = report_and_pass_on;
-  sigemptyset(&act.sa_mask);
-  sigaction(SIGTERM, &act, &g_old_term);
-  sigaction(SIGINT, &act, &g_old_int);
-
   std::fprintf(stderr, "slosh: MPI task farm, %d ranks (rank 0 runs tasks too), %zu tasks\n", g_size, n);
   // Rank 0 runs tasks on a thread of its own while its main thread serves the others.
   std::thread local([&] {
@@ -266,9 +241,10 @@ std::vector<std::string> farm(std::size_t n, const TaskRunner& run, const TaskPr
       finish(local_done.front().first);
     }
   }
-  sigaction(SIGTERM, &g_old_term, nullptr);
-  sigaction(SIGINT, &g_old_int, nullptr);
-  g_report_cur = -1;
+  {
+    std::lock_guard<std::mutex> lock(g_report_mutex);
+    g_report.clear();
+  }
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);  // the first failing task, in task order (as run_sweep)
   return out;
@@ -303,14 +279,30 @@ bool mpi_launched() {
   static const bool launched = [] {
     if (!(env_set("OMPI_COMM_WORLD_SIZE") || env_set("PMIX_RANK") || env_set("PMI_RANK") || env_set("PMI_SIZE")))
       return false;
+    // MPI's own threads (progress, PMIx) start here: they inherit SIGINT and
+    // SIGTERM blocked, so a signal always reaches the command's interrupt
+    // handling (apps/Signals.hpp), never a thread that would end the process
+    // by the default action before the farm's report is printed.
+    sigset_t interrupts, before;
+    sigemptyset(&interrupts);
+    sigaddset(&interrupts, SIGINT);
+    sigaddset(&interrupts, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &interrupts, &before);
     int provided = 0;
-    check(MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided), "initialisation");
+    const int rc = MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+    pthread_sigmask(SIG_SETMASK, &before, nullptr);
+    check(rc, "initialisation");
     std::atexit(finalize_at_exit);
     MPI_Comm_rank(MPI_COMM_WORLD, &g_rank);
     MPI_Comm_size(MPI_COMM_WORLD, &g_size);
     return g_size > 1;
   }();
   return launched;
+}
+
+std::string unfinished_tasks_report() {
+  std::lock_guard<std::mutex> lock(g_report_mutex);
+  return g_report;
 }
 
 std::shared_ptr<SweepSource> make_task_farm() { return std::make_shared<TaskFarm>(); }

@@ -7,9 +7,11 @@
 // on a second thread meanwhile, and gathers every point, exactly
 // (SweepRecord.hpp), so rank 0 writes the files of a serial run. The other
 // ranks write nothing (SweepSource::writes_results). If a rank dies, mpirun
-// (or srun) ends the job; rank 0, told to stop (SIGTERM), first reports on
-// stderr the frequencies it has not received and which rank held each, then
-// passes the signal on (the command's interrupt handling, or the default).
+// (or srun) ends the job; rank 0, told to stop (SIGTERM), reports on stderr
+// the tasks it has not received and which rank held each: the farm keeps
+// that report (unfinished_tasks_report) and the command's interrupt handling
+// prints it (apps/Signals.hpp). MPI's own threads start with SIGINT and
+// SIGTERM blocked, so no other thread can take the signal.
 
 #include "shipdynamics/Sweep.hpp"
 
@@ -24,6 +26,11 @@ namespace slosh {
 /// PMIx environment) as one of more than one ranks; MPI is then initialised
 /// (once, finalised at exit).
 bool mpi_launched();
+
+/// While a farm runs on rank 0: the tasks not yet received, one line each
+/// with the rank that holds it ("slosh: the MPI job was stopped before rank 0
+/// received every task; missing: ..."); empty otherwise. Thread-safe.
+std::string unfinished_tasks_report();
 
 /// The task farm as a sweep source (call after mpi_launched() said true).
 std::shared_ptr<SweepSource> make_task_farm();
