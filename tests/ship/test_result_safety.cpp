@@ -90,9 +90,9 @@ const std::string& scene() {
   return path;
 }
 
-/// A sweep run as a child process (pid of slosh itself), for the signal tests.
-pid_t start_sweep(const std::string& args, const std::string& err) {
-  const std::string cmd = std::string("exec ") + SLOSH_EXE + " sweep " + args + " >/dev/null 2>" + err;
+/// `slosh COMMAND ARGS` run as a child process (pid of slosh itself), for the signal tests.
+pid_t start_slosh(const std::string& command, const std::string& args, const std::string& err) {
+  const std::string cmd = std::string("exec ") + SLOSH_EXE + " " + command + " " + args + " >/dev/null 2>" + err;
   const pid_t pid = fork();
   if (pid == 0) {
     execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
@@ -100,6 +100,8 @@ pid_t start_sweep(const std::string& args, const std::string& err) {
   }
   return pid;
 }
+
+pid_t start_sweep(const std::string& args, const std::string& err) { return start_slosh("sweep", args, err); }
 
 int wait_exit(pid_t pid) {
   int status = 0;
@@ -197,6 +199,30 @@ TEST_CASE("SigintBeforeAnyFrequencyFinishedExits130", "[cli][output][safety]") {
   CHECK(slurp(out + "/sweep.csv") == csv);
   CHECK(hidden_entries(out).empty());
   CHECK_FALSE(exists(out + "/sweep.partial.csv"));
+}
+
+TEST_CASE("SigtermDuringADesignExits143AndKeepsThePreviousDesignFiles", "[cli][output][safety]") {
+  const std::string d = temp_dir("sigterm-design");
+  const std::string out = d + "/out";
+  const std::string tank = data("scenes/barge_case1_multimodal.yaml") + " --omega 5.5,6.0,6.14,6.52,7.0 --confirm off";
+  REQUIRE(run_slosh("design " + tank + " --fill-depths 0.05,0.06 --out " + out, d + "/err0") == 0);
+  const std::string csv = slurp(out + "/design.csv"), h5 = slurp(out + "/design.h5");
+  REQUIRE_FALSE(csv.empty());
+  // Twelve candidates one at a time (about a second each): SIGTERM after the first.
+  const pid_t pid = start_slosh("design",
+                                tank + " --fill-depths 0.040,0.044,0.048,0.052,0.056,0.060,0.064,0.068,0.072,0.076,"
+                                       "0.080,0.084 --jobs 1 --out " + out,
+                                d + "/err");
+  const bool first_done = wait_for([&] { return slurp(d + "/err").find("design 1/12") != std::string::npos; }, 60);
+  kill(pid, SIGTERM);
+  const int code = wait_exit(pid);
+  REQUIRE(first_done);
+  CHECK(code == 143);
+  CHECK_THAT(slurp(d + "/err"), Catch::Contains("slosh design: interrupted by SIGTERM"));
+  CHECK_THAT(slurp(d + "/err"), !Catch::Contains("design 12/12"));  // stopped before the end
+  CHECK(slurp(out + "/design.csv") == csv);  // the previous result, untouched
+  CHECK(slurp(out + "/design.h5") == h5);
+  CHECK(hidden_entries(out).empty());
 }
 
 TEST_CASE("ASecondWriterToTheSameOutputFolderIsRefused", "[cli][output][safety]") {
