@@ -17,7 +17,9 @@
 //   range:       no lists: each particle's candidates, the contiguous index
 //                range of each stencil row, evaluated masked (r < 2h) with
 //                vector read-modify-writes of the partners' sums (clusters of 1
-//                by N, the simplest whole-vector layout).
+//                by N, the simplest whole-vector layout);
+//   single precision: list, terms only and contiguous with the pair's
+//                differences taken in double and the rest in float (16 lanes).
 // And how many pairs a cluster layout evaluates per real pair: clusters of 4 or
 // 8 consecutive sorted particles, every pair of two clusters whose bounding
 // boxes lie within the support.
@@ -109,7 +111,7 @@ struct Sums { std::vector<Real> ay, az, drho; };
   const Real pi = kVisc * vr * inv_r2e_d, cm = kMass * ((PORA) + POR[B] + (vr < 0 ? pi : 0.0)) * F;    \
   const Real cont = kMass * vr * F
 
-enum class Mode { List, ListTerms, Contiguous };
+enum class Mode { List, ListTerms, Contiguous, FloatTerms, FloatContiguous };
 template <Mode kMode>
 __attribute__((noinline)) void list_loop(const Particles& p, const Lists& L, Sums& s) {
   const Real *Y = p.y.data(), *Z = p.z.data(), *VY = p.vy.data(), *VZ = p.vz.data(), *RHO = p.rho.data(),
@@ -133,9 +135,24 @@ __attribute__((noinline)) void list_loop(const Particles& p, const Lists& L, Sum
       count += len, k = stop;
     }
     for (int j = 0; j < count; j++) {
-      const std::size_t b = kMode == Mode::Contiguous ? j + 1000 : list[j];
-      PAIR_TERMS(qy[j], qz[j], qvy[j], qvz[j], qr[j], qp[j], b);
-      pd[j] = cont, pay[j] = cm * dy, paz[j] = cm * dz;
+      const std::size_t b = kMode == Mode::Contiguous || kMode == Mode::FloatContiguous ? j + 1000 : list[j];
+      if constexpr (kMode == Mode::FloatTerms || kMode == Mode::FloatContiguous) {
+        // The differences in double, the rest of the pair in single precision.
+        using F32 = float;
+        const F32 dy = F32(qy[j] - Y[b]), dz = F32(qz[j] - Z[b]), dvy = F32(qvy[j] - VY[b]), dvz = F32(qvz[j] - VZ[b]);
+        const F32 D = F32(qr[j] + RHO[b]), P = F32(qp[j] + POR[b]);
+        const F32 r2 = dy * dy + dz * dz, vr = dvy * dy + dvz * dz;
+        const F32 r2c = std::max(r2, F32(1e-12)), r = std::sqrt(r2c), r2e = r2 + F32(kEta2);
+        const F32 x = F32(1) / (r2c * r2e * D), inv_r2e_d = x * r2c, inv_r = r * (x * r2e * D);
+        const F32 q = r * F32(kInvH), t = F32(2) - q;
+        const F32 F = q < F32(1) ? F32(kC) * (F32(-3) + F32(2.25) * q)
+                                 : (q < F32(2) ? F32(-0.75 * kC) * t * t * F32(kH) * inv_r : F32(0));
+        const F32 pi = F32(kVisc) * vr * inv_r2e_d, cm = F32(kMass) * (P + (vr < 0 ? pi : F32(0))) * F;
+        pd[j] = F32(kMass) * vr * F, pay[j] = cm * dy, paz[j] = cm * dz;
+      } else {
+        PAIR_TERMS(qy[j], qz[j], qvy[j], qvz[j], qr[j], qp[j], b);
+        pd[j] = cont, pay[j] = cm * dy, paz[j] = cm * dz;
+      }
     }
     if (kMode != Mode::List) {  // keep the terms alive (a vectorised sum, not a chain)
       Real sy = 0, sz = 0, sd = 0;
@@ -219,9 +236,10 @@ int main() {
   std::printf("%zu particles, %.2f pairs per particle (half lists), %.2f candidates per particle (cell rows)\n", p.n,
               double(pairs) / p.n, double(candidates) / p.n);
   const char* names[] = {"list (shipped design)", "list, terms only", "contiguous partners, terms only",
-                         "range (masked cell rows)"};
+                         "range (masked cell rows)",
+                         "list, terms only, single precision", "contiguous, terms only, single precision"};
   Real check[2] = {0, 0};
-  for (int v = 0; v < 4; v++) {
+  for (int v = 0; v < 6; v++) {
     std::vector<double> t;
     Sums s{std::vector<Real>(p.n + 1024), std::vector<Real>(p.n + 1024), std::vector<Real>(p.n + 1024)};
     for (int rep = 0; rep < 9; rep++) {
@@ -233,13 +251,15 @@ int main() {
         if (v == 1) list_loop<Mode::ListTerms>(p, L, s);
         if (v == 2) list_loop<Mode::Contiguous>(p, L, s);
         if (v == 3) range_loop(p, s);
+        if (v == 4) list_loop<Mode::FloatTerms>(p, L, s);
+        if (v == 5) list_loop<Mode::FloatContiguous>(p, L, s);
       }
       t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / 200);
     }
     std::sort(t.begin(), t.end());
     if (v == 0) check[0] = s.ay[100];
     if (v == 3) check[1] = s.ay[100];
-    std::printf("%-34s %8.1f us per sweep, %5.2f ns per real pair (median of 9)\n", names[v], t[4] * 1e6,
+    std::printf("%-40s %8.1f us per sweep, %5.2f ns per real pair (median of 9)\n", names[v], t[4] * 1e6,
                 t[4] * 1e9 / pairs);
   }
   std::printf("list and range agree: a_y of particle 100 %.12g and %.12g\n", check[0] / 1800, check[1] / 1800);
