@@ -138,7 +138,7 @@ int main(int argc, char** argv) {
     std::printf("force evaluations          %.0f\n", evals);
     std::printf("neighbour searches         %lld\n", static_cast<long long>(s.neighbour_searches()));
     {
-      // How the pair loop can scale: its bands (fixed by the particles' rows)
+      // How the pair loop can scale: its bands (fixed by the particles' cell lines)
       // and, for T threads, all the pairs over those of the largest thread's
       // share of the bands (PairLoopScratch::thread_bands, shares by pairs):
       // the pair loop's speed-up if every pair costs the same and nothing
@@ -148,8 +148,9 @@ int main(int argc, char** argv) {
       std::vector<std::size_t> pairs(bands + 1, 0);
       for (int k = 0; k < bands; ++k) pairs[k + 1] = pairs[k] + ps.lists[k].fluid.size() + ps.lists[k].wall.size();
       const double total = double(pairs[bands]);
-      std::printf("pair-loop bands            %d (pairs %.0f); predicted pair-loop speed-up on T threads:", bands,
-                  total);
+      const bool columns = s.cells().cell_order() == slosh::sph::CellOrder::Columns;
+      std::printf("pair-loop bands            %d of cell %s (pairs %.0f); predicted pair-loop speed-up on T threads:",
+                  bands, columns ? "columns" : "rows", total);
       for (int T : {1, 2, 3, 4, 6, 8, 12, 16, 24, 32}) {
         double worst = 0;
         for (int t = 0; t < T; ++t) {

@@ -5,9 +5,10 @@
 
 namespace slosh::sph {
 
-void CellList::configure(Real y0, Real y1, Real z0, Real z1, Real support, int cells_per_support) {
+void CellList::configure(Real y0, Real y1, Real z0, Real z1, Real support, int cells_per_support, CellOrder order) {
   const Real cell = support / cells_per_support;
   reach_ = cells_per_support;
+  columns_ = order == CellOrder::Columns;
   y0_ = y0;
   z0_ = z0;
   inv_cell_ = 1.0 / cell;

@@ -6,8 +6,11 @@
 // cells than the support test fewer candidates (25 h^2 against 36 h^2 of
 // area for a 2h kernel with two cells per support). build() is a stable counting sort, O(N), so
 // the neighbour order -- and with it every sum -- is the same whatever the
-// number of threads. Cells are numbered row by row (index = cz * ny + cy), so
-// the three cells (cy-1..cy+1, cz) of a row are one contiguous range.
+// number of threads. Cells are numbered line by line: rows (index = cz * ny + cy)
+// or columns (index = cy * nz + cz), so the three cells of a line around a
+// particle's are one contiguous range. The pair loop cuts the lines into
+// bands for its threads (ForceLoop.hpp): columns give a wide, shallow liquid
+// many bands, rows a deep one (docs/sph.md "Performance and determinism").
 
 #include "solver/Types.hpp"
 
@@ -18,10 +21,14 @@
 
 namespace slosh::sph {
 
+/// How the cells are numbered: row by row (horizontal lines) or column by column (vertical lines).
+enum class CellOrder { Rows, Columns };
+
 class CellList {
  public:
   /// Grid covering [y0, y1] x [z0, z1] for neighbours within `support` (m).
-  void configure(Real y0, Real y1, Real z0, Real z1, Real support, int cells_per_support = 2);
+  void configure(Real y0, Real y1, Real z0, Real z1, Real support, int cells_per_support = 2,
+                 CellOrder order = CellOrder::Rows);
 
   /// Sorts n particles by cell; order()[k] is the k-th particle in cell order.
   void build(const Real* y, const Real* z, std::size_t n);
@@ -37,37 +44,43 @@ class CellList {
     const int c = static_cast<int>(std::floor((z - z0_) * inv_cell_));
     return std::min(std::max(c, 0), nz_ - 1);
   }
-  int cells_y() const { return ny_; }
-  int cells_z() const { return nz_; }
+  CellOrder cell_order() const { return columns_ ? CellOrder::Columns : CellOrder::Rows; }
   int reach() const { return reach_; }
-  int cell_of(Real y, Real z) const { return cell_z(z) * ny_ + cell_y(y); }
+  /// Lines (rows or columns), and cells along each.
+  int lines() const { return columns_ ? ny_ : nz_; }
+  int line_cells() const { return columns_ ? nz_ : ny_; }
+  /// The line of a point, and its cell along the line.
+  int line_of(Real y, Real z) const { return columns_ ? cell_y(y) : cell_z(z); }
+  int along_of(Real y, Real z) const { return columns_ ? cell_z(z) : cell_y(y); }
+  int cell_of(Real y, Real z) const { return line_of(y, z) * line_cells() + along_of(y, z); }
 
-  /// The cell ranges holding every neighbour of a point: rows cz0..cz1, columns cy0..cy1.
-  void stencil(Real y, Real z, int& cy0, int& cy1, int& cz0, int& cz1) const {
-    const int cy = cell_y(y), cz = cell_z(z);
-    cy0 = cy - reach_ < 0 ? 0 : cy - reach_;
-    cy1 = cy + reach_ > ny_ - 1 ? ny_ - 1 : cy + reach_;
-    cz0 = cz - reach_ < 0 ? 0 : cz - reach_;
-    cz1 = cz + reach_ > nz_ - 1 ? nz_ - 1 : cz + reach_;
+  /// The cell ranges holding every neighbour of a point: lines l0..l1, cells c0..c1 along each.
+  void stencil(Real y, Real z, int& c0, int& c1, int& l0, int& l1) const {
+    const int l = line_of(y, z), c = along_of(y, z), nl = lines(), nc = line_cells();
+    c0 = c - reach_ < 0 ? 0 : c - reach_;
+    c1 = c + reach_ > nc - 1 ? nc - 1 : c + reach_;
+    l0 = l - reach_ < 0 ? 0 : l - reach_;
+    l1 = l + reach_ > nl - 1 ? nl - 1 : l + reach_;
   }
   const std::vector<std::size_t>& order() const { return order_; }
-  /// First sorted index of the cells (cy0..cy1, cz): [begin, end).
-  std::size_t row_begin(int cy0, int cz) const { return start_[static_cast<std::size_t>(cz * ny_ + cy0)]; }
-  std::size_t row_end(int cy1, int cz) const { return start_[static_cast<std::size_t>(cz * ny_ + cy1 + 1)]; }
-  /// visit(k) for every sorted index k in the stencil of (y, z), row by row
+  /// Sorted indices of the cells c0..c1 of line l: [line_begin(c0, l), line_end(c1, l)).
+  std::size_t line_begin(int c0, int l) const { return start_[static_cast<std::size_t>(l * line_cells() + c0)]; }
+  std::size_t line_end(int c1, int l) const { return start_[static_cast<std::size_t>(l * line_cells() + c1 + 1)]; }
+  /// visit(k) for every sorted index k in the stencil of (y, z), line by line
   /// in cell order: every neighbour within the support, and some beyond it
   /// (the caller tests the distance).
   template <class Visit>
   void for_each_near(Real y, Real z, Visit&& visit) const {
-    int cy0, cy1, cz0, cz1;
-    stencil(y, z, cy0, cy1, cz0, cz1);
-    for (int row = cz0; row <= cz1; ++row)
-      for (std::size_t k = row_begin(cy0, row), e = row_end(cy1, row); k < e; ++k) visit(k);
+    int c0, c1, l0, l1;
+    stencil(y, z, c0, c1, l0, l1);
+    for (int l = l0; l <= l1; ++l)
+      for (std::size_t k = line_begin(c0, l), e = line_end(c1, l); k < e; ++k) visit(k);
   }
 
  private:
   Real y0_ = 0, z0_ = 0, inv_cell_ = 1;
   int ny_ = 1, nz_ = 1, reach_ = 1;
+  bool columns_ = false;
   std::vector<std::size_t> start_;  // size ncells + 1
   std::vector<int> cell_;           // cell of each particle
   std::vector<std::size_t> order_;

@@ -3,11 +3,11 @@
 // over the kernel and the viscosity so that both are inlined.
 //
 // Symmetric form: each pair is evaluated once and its terms are added to both
-// particles. Determinism: the cell rows are cut into bands (up to 64, set by
-// the particles' rows, never by the thread count), each swept by one thread
-// in cell order; a band's pairs reach only into the first rows of the next
-// band, whose sums go to a halo accumulator added afterwards in a fixed
-// order. So results are bitwise independent of the number of threads, and
+// particles. Determinism: the cell lines (rows or columns, CellList.hpp) are
+// cut into bands (up to 64, set by the particles' lines, never by the thread
+// count), each swept by one thread in cell order; a band's pairs reach only
+// into the first lines of the next band, whose sums go to a halo
+// accumulator added afterwards in a fixed order. So results are bitwise independent of the number of threads, and
 // any number of threads can share the bands (docs/sph.md "Performance and
 // determinism").
 //
@@ -84,29 +84,30 @@ class ForceLoop final : public ForceModel {
     const bool xsph = s.xsph;
     const SourceKind* KIND = src.kind.data();
 
-    // A band's pairs reach at most `reach` rows into the next band: those
-    // contributions go to the band's halo accumulator, added afterwards.
-    const int nz = cells.cells_z(), ny = cells.cells_y(), reach = cells.reach();
+    // A band's pairs reach at most `reach` lines (cell rows or columns,
+    // CellList.hpp) into the next band: those contributions go to the band's
+    // halo accumulator, added afterwards.
+    const int nl = cells.lines(), nc = cells.line_cells(), reach = cells.reach();
     // Bands of about equal particle counts (the liquid may fill only the
-    // lowest rows), each at least `reach` rows high; set by the particle
+    // lowest rows), each at least `reach` lines high; set by the particle
     // distribution alone, never by the thread count.
-    int row_start[kBlocks + 1];
+    int line_start[kBlocks + 1];
     int bands = 1;
-    row_start[0] = 0;
-    for (int row = 0; row < nz && bands < kBlocks; ++row) {
-      const std::size_t end = cells.row_end(ny - 1, row);
-      if (end * kBlocks >= n * static_cast<std::size_t>(bands) && row + 1 - row_start[bands - 1] >= reach &&
-          nz - (row + 1) >= reach)
-        row_start[bands++] = row + 1;
+    line_start[0] = 0;
+    for (int line = 0; line < nl && bands < kBlocks; ++line) {
+      const std::size_t end = cells.line_end(nc - 1, line);
+      if (end * kBlocks >= n * static_cast<std::size_t>(bands) && line + 1 - line_start[bands - 1] >= reach &&
+          nl - (line + 1) >= reach)
+        line_start[bands++] = line + 1;
     }
-    row_start[bands] = nz;
+    line_start[bands] = nl;
     // acc holds 2n entries: [0, n) every particle's own sums, [n, 2n) the
-    // halo (written by the band below; the bands' halo ranges are disjoint).
+    // halo (written by the band before; the bands' halo ranges are disjoint).
     std::size_t band_begin[kBlocks + 1], halo_end[kBlocks];
-    for (int blk = 0; blk <= bands; ++blk) band_begin[blk] = blk == bands ? n : cells.row_begin(0, row_start[blk]);
+    for (int blk = 0; blk <= bands; ++blk) band_begin[blk] = blk == bands ? n : cells.line_begin(0, line_start[blk]);
     for (int blk = 0; blk < bands; ++blk) {
-      const int last = std::min(nz - 1, row_start[blk + 1] + reach - 1);
-      halo_end[blk] = blk + 1 < bands ? cells.row_end(ny - 1, last) : n;
+      const int last = std::min(nl - 1, line_start[blk + 1] + reach - 1);
+      halo_end[blk] = blk + 1 < bands ? cells.line_end(nc - 1, last) : n;
     }
     acc.resize(2 * n, xsph);
     PairSums* const ACC = acc.sums.data();
@@ -152,7 +153,7 @@ class ForceLoop final : public ForceModel {
 #pragma omp barrier
       // (every halo is complete)
       for (int blk = first; blk < last; ++blk) {
-        // The halo from the band below into this band's first rows (fixed
+        // The halo from the band before into this band's first lines (fixed
         // order: own sums, then halo), then this band's rates.
         if (blk > 0)
           for (std::size_t a = band_begin[blk]; a < halo_end[blk - 1]; ++a) {
@@ -182,8 +183,8 @@ class ForceLoop final : public ForceModel {
   }
 
  private:
-  // One band of the pair loop: the sources of rows [row_start[blk], row_start[blk + 1])
-  // with their partners above them. Returns the band's largest sigma (Courant).
+  // One band of the pair loop: the sources of lines [line_start[blk], line_start[blk + 1])
+  // with their partners after them in cell order. Returns the band's largest sigma (Courant).
   // Its own function, rather than the body of the parallel loop, so that it
   // can be compiled three times: for the baseline instruction set, for AVX2
   // and for AVX-512.
@@ -457,8 +458,8 @@ class ForceLoop final : public ForceModel {
     for (std::size_t a = a0; a < a1; ++a) {
       const bool fa = KIND[a] == SourceKind::Fluid;
       const Real ya = Y[a], za = Z[a];
-      int cy0, cy1, cz0, cz1;
-      cells.stencil(ya, za, cy0, cy1, cz0, cz1);
+      int c0, c1, l0, l1;
+      cells.stencil(ya, za, c0, c1, l0, l1);
       int nf = 0, nw = 0;
       auto keep = [&]() __attribute__((always_inline)) {
         L.fluid.insert(L.fluid.end(), fluid_list, fluid_list + nf);
@@ -467,11 +468,11 @@ class ForceLoop final : public ForceModel {
       };
       L.fluid_begin[a - a0] = static_cast<std::uint32_t>(L.fluid.size());
       L.wall_begin[a - a0] = static_cast<std::uint32_t>(L.wall.size());
-      // Rows below the particle's own hold only b < a; a row at a time, in
+      // Lines before the particle's own hold only b < a; a line at a time, in
       // pieces that fit the lists.
-      for (int row = std::max(cz0, cells.cell_z(za)); row <= cz1; ++row) {
-        std::size_t b = std::max(cells.row_begin(cy0, row), a + 1);
-        const std::size_t e = cells.row_end(cy1, row);
+      for (int line = std::max(l0, cells.line_of(ya, za)); line <= l1; ++line) {
+        std::size_t b = std::max(cells.line_begin(c0, line), a + 1);
+        const std::size_t e = cells.line_end(c1, line);
         while (b < e) {
           const std::size_t room = static_cast<std::size_t>(kChunk - std::max(nf, nw));
           if (room == 0) {

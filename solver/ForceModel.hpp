@@ -59,12 +59,14 @@ struct BoundaryRates {
 /// the next so that nothing is allocated per evaluation and the partner
 /// lists of an unmoved state can be reused.
 struct PairLoopScratch {
-  /// Most bands of the pair loop. The bands are set by the particles' rows
-  /// alone (each at least the stencil's reach high, of about equal particle
-  /// counts, ForceLoop.hpp), never by the thread count, so the sums do not
-  /// depend on it; fine enough for 16 and more threads on a tank of a few
-  /// thousand particles.
-  static constexpr int kBlocks = 64;
+  /// Most bands of the pair loop. The bands are set by the particles' cell
+  /// lines alone (each at least the stencil's reach wide, of about equal
+  /// particle counts, ForceLoop.hpp), never by the thread count, so the sums
+  /// do not depend on it. 32: enough for 16 threads on a tank of a few
+  /// thousand particles (predicted pair-loop speed-ups 12.7 and 14.2 on 16
+  /// threads, peer case and barge tank), where 64 cost 4 % on one thread in
+  /// per-band overhead (docs/sph.md "Measured: issue 15, bands of cell columns").
+  static constexpr int kBlocks = 32;
 
   /// The threads' share of the bands: thread t of T sweeps bands
   /// [first, last), contiguous runs of about 1/T of the work each, where

@@ -93,6 +93,8 @@ sph::SphTankSettings read_sph_tank_settings(SceneSection& tank, const ShipSite& 
   const double w1 = std::sqrt(s.g * (M_PI / s.breadth) * std::tanh(M_PI / s.breadth * s.depth));
   out.coupling_interval = p.number("coupling_interval", 2.0 * M_PI / w1 / 200.0, Range::positive(), "s");
   s.threads = p.integer("threads", 1, Range::between(1, 1024));
+  const std::string bands = p.choice("bands", {"auto", "rows", "columns"}, "auto");
+  s.bands = bands == "rows" ? sph::BandLines::Rows : bands == "columns" ? sph::BandLines::Columns : sph::BandLines::Auto;
   const std::string mm = p.choice("moment_method", {"kinematic", "force"}, "kinematic");
   out.moment_method = mm == "force" ? sph::MomentMethod::Force : sph::MomentMethod::Kinematic;
   s.resort_interval = p.integer("resort_interval", 50, Range::between(0, 1000000));

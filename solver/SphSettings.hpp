@@ -35,6 +35,11 @@ struct LiquidBox {
   bool given() const { return y1 > y0; }
 };
 
+/// The cell lines the pair loop cuts into bands for its threads (CellList.hpp,
+/// ForceLoop.hpp; docs/sph.md "Performance and determinism"): `Auto` takes
+/// columns where the liquid at the start is wider than deep, rows otherwise.
+enum class BandLines { Auto, Rows, Columns };
+
 struct SphSettings {
   // Tank and liquid
   Real breadth = 1.0;       ///< m, B
@@ -63,6 +68,7 @@ struct SphSettings {
 
   // Run control
   int threads = 1;
+  BandLines bands = BandLines::Auto;         ///< scene key `bands`: auto, rows, columns
   int resort_interval = 50;                  ///< steps between re-sorting the fluid arrays by cell
   Real neighbour_skin = 0.2;                 ///< dx, Verlet skin of the partner lists (0: searched at every move)
   Real density_band = 0.3;                   ///< allowed |rho/rho0 - 1| (the peer code drops particles outside 700-1300 kg/m^3)

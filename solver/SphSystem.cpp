@@ -123,10 +123,16 @@ SphSystem::SphSystem(const SphSettings& s)
   pair_.threads = std::max(1, s.threads);
 
   const Real margin = pair_.search_radius + (set_.walls->layers(wall_context) + 1) * dx_;
+  // The pair loop's bands along rows or columns (CellList.hpp): a wide,
+  // shallow liquid has few cell rows but many columns. Fixed by the scene,
+  // never by the thread count; the fluid arrays are sorted the same way.
+  const Real liquid_width = s.initial_liquid.given() ? s.initial_liquid.y1 - s.initial_liquid.y0 : s.breadth;
+  const bool columns = s.bands == BandLines::Columns || (s.bands == BandLines::Auto && liquid_width > s.liquid_height());
+  const CellOrder order = columns ? CellOrder::Columns : CellOrder::Rows;
   state_.last.cells.configure(geo_.y_left - margin, geo_.y_right + margin, geo_.z_bottom - margin,
-                              geo_.z_roof + margin, pair_.search_radius);
+                              geo_.z_roof + margin, pair_.search_radius, 2, order);
   scratch_.sort_cells.configure(geo_.y_left - margin, geo_.y_right + margin, geo_.z_bottom - margin,
-                                geo_.z_roof + margin, force_->support());
+                                geo_.z_roof + margin, force_->support(), 2, order);
   state_.last.rates.resize(n);
   state_.last.p.resize(n);
   state_.last.brates.drho.assign(state_.boundary.size(), 0.0);

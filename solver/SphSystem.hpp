@@ -143,6 +143,8 @@ class SphSystem {
   const ParticleShifting& shifting() const { return *shifting_; }
   /// The pair loop's bands and partner lists of the last evaluation (benchmarks, tests).
   const PairLoopScratch& pair_scratch() const { return scratch_.pair; }
+  /// The neighbour grid of the last evaluation (its cell order fixes the bands).
+  const CellList& cells() const { return state_.last.cells; }
 
   /// Starts from the current state at motion m (the time and the frame jump to m).
   void start_at(const RollMotion& m);

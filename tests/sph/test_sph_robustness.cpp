@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <vector>
 #include <string>
 
@@ -17,10 +18,11 @@ using namespace slosh::sph;
 
 namespace {
 
-std::string violent_tank(int threads) {
+std::string violent_tank(int threads, const std::string& bands = "auto") {
   return "tank: {breadth: 0.4, length: 1.0, height: 0.2, depth: 0.06, bottom_z: 0.0,\n"
          "  sph: {kernel: wendland, walls: ghost, particles: 480, integrator: symplectic,\n"
-         "        density: delta, sound_speed: 20, alpha: 0.05, threads: " + std::to_string(threads) + "}}\n";
+         "        density: delta, sound_speed: 20, alpha: 0.05, bands: " + bands + ", threads: " +
+         std::to_string(threads) + "}}\n";
 }
 
 // Roll of 12 deg at the first natural frequency, ramped over one period; intervals of T/40.
@@ -55,34 +57,111 @@ TEST_CASE("SPH particles never leave the tank in violent resonant sloshing with 
 }
 
 TEST_CASE("SPH results are bitwise identical on 1 2 3 4 and 8 threads", "[sph][threads]") {
-  // The pair loop's bands are fixed by the particles' rows, not the threads
-  // (ForceLoop.hpp): 3, 4 and 8 threads split them unevenly, each thread
-  // with bands of its own. One coupling interval, about 300 steps
+  // The pair loop's bands are fixed by the particles' cell lines, not the
+  // threads (ForceLoop.hpp): 3, 4 and 8 threads split them unevenly, each
+  // thread with bands of its own. One coupling interval, about 300 steps
   // with the roll already started (kept short: 8 threads on a 2-core machine
-  // wait long at every barrier).
-  SphTank one(sphtest::settings_from_yaml(violent_tank(1)));
-  shake(one, 1);
-  const ParticleArrays& a = one.system().fluid();
-  const std::size_t bands = one.system().pair_scratch().band_begin.size() - 1;
-  INFO(bands << " bands");
-  CHECK(bands > 8);  // more than the old fixed four, and than the most threads here
-  const double m1 = one.moment_kinematic(), f1 = one.moment_force();
-  for (int threads : {2, 3, 4, 8}) {
-    INFO(threads << " threads");
-    SphTank other(sphtest::settings_from_yaml(violent_tank(threads)));
-    shake(other, 1);
-    const ParticleArrays& b = other.system().fluid();
-    REQUIRE(a.size() == b.size());
-    REQUIRE(one.system().steps() == other.system().steps());
-    const std::size_t bytes = a.size() * sizeof(double);
-    CHECK(std::memcmp(a.y.data(), b.y.data(), bytes) == 0);
-    CHECK(std::memcmp(a.z.data(), b.z.data(), bytes) == 0);
-    CHECK(std::memcmp(a.vy.data(), b.vy.data(), bytes) == 0);
-    CHECK(std::memcmp(a.vz.data(), b.vz.data(), bytes) == 0);
-    CHECK(std::memcmp(a.rho.data(), b.rho.data(), bytes) == 0);
-    const double m2 = other.moment_kinematic(), f2 = other.moment_force();
-    CHECK(std::memcmp(&m1, &m2, sizeof m1) == 0);
-    CHECK(std::memcmp(&f1, &f2, sizeof f1) == 0);
+  // wait long at every barrier). With bands of cell rows and of columns (the
+  // default here: the liquid is wider than deep).
+  for (const std::string bands : {"rows", "columns"}) {
+    SECTION(bands) {
+      SphTank one(sphtest::settings_from_yaml(violent_tank(1, bands)));
+      shake(one, 1);
+      const ParticleArrays& a = one.system().fluid();
+      const std::size_t n_bands = one.system().pair_scratch().band_begin.size() - 1;
+      INFO(n_bands << " bands");
+      CHECK(n_bands > 8);  // more than the old fixed four, and than the most threads here
+      CHECK((one.system().cells().cell_order() == CellOrder::Columns) == (bands == "columns"));
+      const double m1 = one.moment_kinematic(), f1 = one.moment_force();
+      for (int threads : {2, 3, 4, 8}) {
+        INFO(threads << " threads");
+        SphTank other(sphtest::settings_from_yaml(violent_tank(threads, bands)));
+        shake(other, 1);
+        const ParticleArrays& b = other.system().fluid();
+        REQUIRE(a.size() == b.size());
+        REQUIRE(one.system().steps() == other.system().steps());
+        const std::size_t bytes = a.size() * sizeof(double);
+        CHECK(std::memcmp(a.y.data(), b.y.data(), bytes) == 0);
+        CHECK(std::memcmp(a.z.data(), b.z.data(), bytes) == 0);
+        CHECK(std::memcmp(a.vy.data(), b.vy.data(), bytes) == 0);
+        CHECK(std::memcmp(a.vz.data(), b.vz.data(), bytes) == 0);
+        CHECK(std::memcmp(a.rho.data(), b.rho.data(), bytes) == 0);
+        const double m2 = other.moment_kinematic(), f2 = other.moment_force();
+        CHECK(std::memcmp(&m1, &m2, sizeof m1) == 0);
+        CHECK(std::memcmp(&f1, &f2, sizeof f1) == 0);
+      }
+    }
+  }
+}
+
+// Bands of cell rows and of cell columns (sph.bands) sum the same pairs in
+// another order: on the same disordered state the rates agree to rounding.
+// The two tanks hold their particles in different cell orders, so the
+// particles are matched by their lattice sites at the start; each site gets
+// the same jitter of up to 0.3 dx and the same velocity.
+TEST_CASE("SPH bands of cell rows and of cell columns give the same pair sums to rounding", "[sph][threads]") {
+  for (const std::string walls : {"ghost", "dynamic", "adami"}) {
+    SECTION(walls) {
+      auto tank_yaml = [&](const char* bands) {
+        return "tank: {breadth: 0.4, length: 1.0, height: 0.2, depth: 0.06, bottom_z: 0.0,\n"
+               "  sph: {kernel: cubic, walls: " + walls + ", particles: 300, integrator: symplectic, density: delta,\n"
+               "        xsph: true, tensile_correction: true, sound_speed: 20, alpha: 0.05, bands: " +
+               std::string(bands) + "}}\n";
+      };
+      SphTank rows(sphtest::settings_from_yaml(tank_yaml("rows")));
+      SphTank columns(sphtest::settings_from_yaml(tank_yaml("columns")));
+      struct Site {
+        long j, k;
+        bool operator<(const Site& o) const { return j != o.j ? j < o.j : k < o.k; }
+      };
+      // Disorder each tank's fluid the same way, site by site; returns each site's particle.
+      auto disorder = [](SphTank& tank) {
+        SphSystem& s = const_cast<SphSystem&>(tank.system());
+        ParticleArrays& f = s.fluid();
+        const double dx = s.dx();
+        std::map<Site, std::size_t> at;
+        for (std::size_t i = 0; i < f.size(); ++i) {
+          const Site site{std::lround(f.y[i] / dx * 2), std::lround(f.z[i] / dx * 2)};
+          REQUIRE(at.emplace(site, i).second);
+          const double u = std::sin(12.9898 * site.j + 78.233 * site.k), v = std::cos(39.346 * site.j + 11.135 * site.k);
+          f.y[i] += 0.3 * dx * u, f.z[i] += 0.3 * dx * v;
+          f.vy[i] = 0.05 * v, f.vz[i] = -0.05 * u;
+          f.rho[i] *= 1 + 0.002 * u * v;
+        }
+        s.evaluate(s.time());
+        return at;
+      };
+      const std::map<Site, std::size_t> at_rows = disorder(rows), at_columns = disorder(columns);
+      REQUIRE(at_rows.size() == at_columns.size());
+      CHECK(rows.system().cells().cell_order() == CellOrder::Rows);
+      CHECK(columns.system().cells().cell_order() == CellOrder::Columns);
+      const ParticleRates& r = rows.system().rates();
+      const ParticleRates& c = columns.system().rates();
+      double amax = 0, da = 0, rmax = 0, dr = 0, umax = 0, du = 0;
+      bool same_order = true;
+      for (const auto& [site, i] : at_rows) {
+        REQUIRE(at_columns.count(site) == 1);
+        const std::size_t k = at_columns.at(site);
+        same_order = same_order && i == k;
+        amax = std::max({amax, std::abs(r.fy[i]), std::abs(r.fz[i])});
+        da = std::max({da, std::abs(r.fy[i] - c.fy[k]), std::abs(r.fz[i] - c.fz[k])});
+        rmax = std::max(rmax, std::abs(r.drho[i]));
+        dr = std::max(dr, std::abs(r.drho[i] - c.drho[k]));
+        const ParticleArrays& fr = rows.system().fluid();  // the XSPH part: u - v (the same v at a site)
+        umax = std::max({umax, std::abs(r.uy[i] - fr.vy[i]), std::abs(r.uz[i] - fr.vz[i])});
+        du = std::max({du, std::abs(r.uy[i] - c.uy[k]), std::abs(r.uz[i] - c.uz[k])});
+      }
+      INFO("largest |f| " << amax << ", difference " << da << "; |drho/dt| " << rmax << ", " << dr << "; |XSPH| "
+                          << umax << ", " << du);
+      CHECK_FALSE(same_order);  // the particles really are held in other orders
+      CHECK(amax > 0.0);
+      CHECK(rmax > 0.0);
+      CHECK(umax > 0.0);
+      CHECK(da <= 1e-11 * amax);
+      CHECK(dr <= 1e-11 * rmax);
+      CHECK(du <= 1e-11 * umax);
+      CHECK(std::abs(r.sigma_max - c.sigma_max) <= 1e-12 * r.sigma_max);
+    }
   }
 }
 
