@@ -38,12 +38,12 @@ void GeneralizedWallBoundary::add_sources(const ParticleArrays& fluid, const std
                                           SourceParticles& src, WallScratch& scratch, WallImages&) const {
   CellList& cells = scratch.cells;
   fluid_grid(geo_, support_, fluid, cells);
-  for (std::size_t i = 0; i < y_.size(); ++i) {
+  add_lattice(src, [&](std::size_t i, Real& rho, Real& p) {
     const Vec2 r{y_[i], z_[i]};
-    Real p = 0.0;
+    p = 0.0;
     if (kernel_->wall_pressure_at(fluid, fluid_p, cells, r, frame.field(r), p)) p = std::max(0.0, p);
-    src.push(r.y, r.z, 0.0, 0.0, eos.density(p), p, mass_, SourceKind::Ghost, static_cast<std::uint32_t>(i));
-  }
+    rho = eos.density(p);
+  });
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ namespace {
 class GhostWalls final : public Walls {
  public:
   // reach: how far from a wall a particle is mirrored (the support plus the Verlet skin).
-  GhostWalls(TankGeometry g, Real reach, Real dx) : geo_(g), reach_(reach), dx_(dx) {}
+  GhostWalls(TankGeometry g, Real reach, Real dx, int threads) : geo_(g), reach_(reach), dx_(dx), threads_(threads) {}
   std::string name() const override { return "ghost"; }
   void add_sources(const ParticleArrays& fluid, const std::vector<Real>& fluid_p, const ParticleArrays& boundary,
                    const FrameState& frame, const TaitEquation& eos, SourceParticles& src,
@@ -29,30 +29,32 @@ class GhostWalls final : public Walls {
   static constexpr unsigned kLeft = 1, kRight = 2, kBottom = 4, kRoof = 8;  // WallImages::chosen: i << 4 | walls
   TankGeometry geo_;
   Real reach_, dx_;
+  int threads_;  // for the images' loop (WallContext::threads)
 };
 
 /// No keys of its own.
 struct GhostWallParams final : WallParams {
   std::string name() const override { return "ghost"; }
   std::unique_ptr<Walls> make(const WallContext& c) const override {
-    return std::make_unique<GhostWalls>(c.geometry, std::max(c.support, c.search_radius), c.dx);
+    return std::make_unique<GhostWalls>(c.geometry, std::max(c.support, c.search_radius), c.dx, c.threads);
   }
 };
 
 void GhostWalls::add_sources(const ParticleArrays& fluid, const std::vector<Real>& fluid_p, const ParticleArrays&,
                              const FrameState& frame, const TaitEquation& eos, SourceParticles& src,
-                             WallScratch&, WallImages& images) const {
+                             WallScratch& scratch, WallImages& images) const {
   const Real rho0 = eos.rho0();
   const Real m = fluid.mass;
-  auto push_ghost = [&](std::size_t i, Real yg, Real zg, Real vyg, Real vzg) {
+  // Image k of the ghosts, mirroring particle i to (yg, zg).
+  auto set_ghost = [&](std::size_t k, std::size_t i, Real yg, Real zg, Real vyg, Real vzg) {
     const Vec2 r{fluid.y[i], fluid.z[i]}, rg{yg, zg};
     const Vec2 wall = 0.5 * (r + rg);  // the wall (or corner) point between particle and image
     const Real p = fluid_p[i] + rho0 * dot(frame.field(wall), rg - r);
-    src.push(yg, zg, vyg, vzg, eos.density(p), p, m, SourceKind::Ghost, static_cast<std::uint32_t>(i));
+    src.set(k, yg, zg, vyg, vzg, eos.density(p), p, m, SourceKind::Ghost, static_cast<std::uint32_t>(i));
   };
   // The images of particle i across the walls of `walls` (bits: left,
-  // right, bottom, roof): the side images, then the corner images.
-  auto mirror = [&](std::size_t i, unsigned walls) {
+  // right, bottom, roof), from k on: the side images, then the corner images.
+  auto mirror = [&](std::size_t k, std::size_t i, unsigned walls) {
     const Real y = fluid.y[i], z = fluid.z[i], vy = fluid.vy[i], vz = fluid.vz[i];
     Real ym[2], zm[2];
     int ny = 0, nz = 0;
@@ -60,10 +62,10 @@ void GhostWalls::add_sources(const ParticleArrays& fluid, const std::vector<Real
     if (walls & kRight) ym[ny++] = 2.0 * geo_.y_right - y;
     if (walls & kBottom) zm[nz++] = 2.0 * geo_.z_bottom - z;
     if (walls & kRoof) zm[nz++] = 2.0 * geo_.z_roof - z;
-    for (int a = 0; a < ny; ++a) push_ghost(i, ym[a], z, -vy, vz);
-    for (int b = 0; b < nz; ++b) push_ghost(i, y, zm[b], vy, -vz);
+    for (int a = 0; a < ny; ++a) set_ghost(k++, i, ym[a], z, -vy, vz);
+    for (int b = 0; b < nz; ++b) set_ghost(k++, i, y, zm[b], vy, -vz);
     for (int a = 0; a < ny; ++a)
-      for (int b = 0; b < nz; ++b) push_ghost(i, ym[a], zm[b], -vy, -vz);  // corner image
+      for (int b = 0; b < nz; ++b) set_ghost(k++, i, ym[a], zm[b], -vy, -vz);  // corner image
   };
   std::vector<std::uint32_t>& chosen = images.chosen;
   if (images.choose) {
@@ -78,11 +80,22 @@ void GhostWalls::add_sources(const ParticleArrays& fluid, const std::vector<Real
       if (walls) chosen.push_back(static_cast<std::uint32_t>(i) << 4 | walls);
     }
   }
-  for (const std::uint32_t c : chosen) {
-    const std::size_t i = c >> 4;
-    if (i >= fluid.size()) throw std::logic_error("ghost walls: an image of a particle that is not there");
-    mirror(i, c & 0xfu);
+  // Where each chosen particle's images start (in the chosen order), then
+  // the images in parallel: each by itself, so the count of threads changes
+  // nothing.
+  std::vector<std::size_t>& start = scratch.offsets;
+  start.resize(chosen.size() + 1);
+  start[0] = src.size();
+  for (std::size_t c = 0; c < chosen.size(); ++c) {
+    if ((chosen[c] >> 4) >= fluid.size()) throw std::logic_error("ghost walls: an image of a particle that is not there");
+    const unsigned w = chosen[c] & 0xfu;
+    const int ny = ((w & kLeft) ? 1 : 0) + ((w & kRight) ? 1 : 0), nz = ((w & kBottom) ? 1 : 0) + ((w & kRoof) ? 1 : 0);
+    start[c + 1] = start[c] + static_cast<std::size_t>(ny + nz + ny * nz);
   }
+  src.grow(start[chosen.size()]);
+  const long n = static_cast<long>(chosen.size());
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (long c = 0; c < n; ++c) mirror(start[c], chosen[c] >> 4, chosen[c] & 0xfu);
 }
 
 void GhostWalls::constrain(ParticleArrays& f) const {

@@ -64,17 +64,16 @@ void ModifiedDynamicBoundary::add_sources(const ParticleArrays& fluid, const std
   fluid_grid(geo_, support_, fluid, cells);
   const Real rho0 = eos.rho0();
   const Real k = rho0 / (eos.sound_speed() * eos.sound_speed());
-  for (std::size_t i = 0; i < y_.size(); ++i) {
-    Real rho = rho0;
+  add_lattice(src, [&](std::size_t i, Real& rho, Real& p) {
+    rho = rho0;
     Real rho_g = 0;
     Vec2 grad;
     if (kernel_->density_fit_at(fluid, cells, {gy_[i], gz_[i]}, rho_g, grad) > 0) {
       if (hydrostatic_) grad = k * frame.field({0.5 * (y_[i] + gy_[i]), 0.5 * (z_[i] + gz_[i])});
       rho = std::max(rho0, rho_g + grad.y * (y_[i] - gy_[i]) + grad.z * (z_[i] - gz_[i]));
     }
-    src.push(y_[i], z_[i], 0.0, 0.0, rho, eos.pressure(rho), mass_, SourceKind::Ghost,
-             static_cast<std::uint32_t>(i));
-  }
+    p = eos.pressure(rho);
+  });
 }
 
 }  // namespace

@@ -55,6 +55,17 @@ struct SourceParticles {
     kind.push_back(k);
     index.push_back(idx);
   }
+  /// Room for n particles (the new ones filled by set(), e.g. in parallel).
+  void grow(std::size_t n) {
+    for (auto* v : {&y, &z, &vy, &vz, &rho, &p, &m}) v->resize(n);
+    kind.resize(n);
+    index.resize(n);
+  }
+  /// Particle k (within size()): as push() does for a new one.
+  void set(std::size_t k, Real y_, Real z_, Real vy_, Real vz_, Real rho_, Real p_, Real m_, SourceKind kd,
+           std::uint32_t idx) {
+    y[k] = y_, z[k] = z_, vy[k] = vy_, vz[k] = vz_, rho[k] = rho_, p[k] = p_, m[k] = m_, kind[k] = kd, index[k] = idx;
+  }
   /// this = the sources permuted by order (this[k] = source order[k]): the
   /// sources are the fluid (indices 0 .. fluid.n - 1, read in place) and
   /// then `walls` (index fluid.n + j is walls[j]); the pressure-derived

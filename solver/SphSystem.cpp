@@ -104,7 +104,7 @@ SphSystem::SphSystem(const SphSettings& s)
   pair_.search_radius = force_->support() + skin_;
   const WallContext wall_context{geo_,   h_,         force_->support(), dx_,
                                  eos_.sound_speed(), s.rho0, fluid.mass, queries_.get(),
-                                 pair_.search_radius, rest_density};
+                                 pair_.search_radius, rest_density, std::max(1, s.threads)};
   walls_ = set_.walls->make(wall_context);
   state_.boundary = walls_->initial_boundary();
   density_ = set_.density->make();

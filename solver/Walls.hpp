@@ -39,6 +39,9 @@ struct WallContext {
   /// below the liquid's initial region, rho0 elsewhere (docs/sph.md
   /// "Equilibrium start"); the initial density of wall particles that carry one.
   std::function<Real(Real y, Real z)> rest_density;
+  /// OpenMP threads for a treatment's loops over its own particles (each
+  /// particle's values by itself: the results do not depend on the count).
+  int threads = 1;
 };
 
 /// The wall images (ghost mirrors) chosen at the last cell sort, part of the
@@ -57,6 +60,7 @@ struct WallImages {
 struct WallScratch {
   CellList cells;          ///< e.g. a neighbour grid of the fluid
   std::vector<Real> rho;   ///< e.g. the wall particles' densities
+  std::vector<std::size_t> offsets;  ///< e.g. where each mirrored particle's images start
 };
 
 class Walls {
@@ -123,12 +127,28 @@ void wall_lattice(const TankGeometry& g, Real dx, int layers, std::vector<Real>&
 class LatticeWalls : public Walls {
  protected:
   LatticeWalls(const WallContext& c, int layers)
-      : geo_(c.geometry), support_(c.support), mass_(c.particle_mass), kernel_(c.kernel) {
+      : geo_(c.geometry), support_(c.support), mass_(c.particle_mass), kernel_(c.kernel), threads_(c.threads) {
     wall_lattice(geo_, c.dx, layers, y_, z_);
+  }
+  /// Appends the wall particles to src at rest, each with the density and
+  /// pressure that rho_p(i, rho, p) gives wall particle i, in parallel on
+  /// threads_ (each particle's values by itself; the order is the lattice's).
+  template <class RhoP>
+  void add_lattice(SourceParticles& src, RhoP&& rho_p) const {
+    const std::size_t base = src.size(), nw = y_.size();
+    src.grow(base + nw);
+    const long n = static_cast<long>(nw);
+#pragma omp parallel for schedule(static) num_threads(threads_)
+    for (long i = 0; i < n; ++i) {
+      Real rho = 0, p = 0;
+      rho_p(static_cast<std::size_t>(i), rho, p);
+      src.set(base + i, y_[i], z_[i], 0.0, 0.0, rho, p, mass_, SourceKind::Ghost, static_cast<std::uint32_t>(i));
+    }
   }
   TankGeometry geo_;
   Real support_, mass_;
   const KernelQueries* kernel_;
+  int threads_;
   std::vector<Real> y_, z_;  ///< the wall particles
 };
 

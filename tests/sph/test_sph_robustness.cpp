@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <utility>
 #include <vector>
 #include <string>
 
@@ -18,9 +19,9 @@ using namespace slosh::sph;
 
 namespace {
 
-std::string violent_tank(int threads, const std::string& bands = "auto") {
+std::string violent_tank(int threads, const std::string& bands = "auto", const std::string& walls = "ghost") {
   return "tank: {breadth: 0.4, length: 1.0, height: 0.2, depth: 0.06, bottom_z: 0.0,\n"
-         "  sph: {kernel: wendland, walls: ghost, particles: 480, integrator: symplectic,\n"
+         "  sph: {kernel: wendland, walls: " + walls + ", particles: 480, integrator: symplectic,\n"
          "        density: delta, sound_speed: 20, alpha: 0.05, bands: " + bands + ", threads: " +
          std::to_string(threads) + "}}\n";
 }
@@ -62,10 +63,12 @@ TEST_CASE("SPH results are bitwise identical on 1 2 3 4 and 8 threads", "[sph][t
   // thread with bands of its own. One coupling interval, about 300 steps
   // with the roll already started (kept short: 8 threads on a 2-core machine
   // wait long at every barrier). With bands of cell rows and of columns (the
-  // default here: the liquid is wider than deep).
-  for (const std::string bands : {"rows", "columns"}) {
-    SECTION(bands) {
-      SphTank one(sphtest::settings_from_yaml(violent_tank(1, bands)));
+  // default here: the liquid is wider than deep), and with the wall
+  // treatments whose own loops run on the threads too (adami, mdbc).
+  for (const auto& [bands, walls] : {std::pair<std::string, std::string>{"rows", "ghost"},
+                                     {"columns", "ghost"}, {"columns", "adami"}, {"columns", "mdbc"}}) {
+    SECTION(bands + ", " + walls + " walls") {
+      SphTank one(sphtest::settings_from_yaml(violent_tank(1, bands, walls)));
       shake(one, 1);
       const ParticleArrays& a = one.system().fluid();
       const std::size_t n_bands = one.system().pair_scratch().band_begin.size() - 1;
@@ -75,7 +78,7 @@ TEST_CASE("SPH results are bitwise identical on 1 2 3 4 and 8 threads", "[sph][t
       const double m1 = one.moment_kinematic(), f1 = one.moment_force();
       for (int threads : {2, 3, 4, 8}) {
         INFO(threads << " threads");
-        SphTank other(sphtest::settings_from_yaml(violent_tank(threads, bands)));
+        SphTank other(sphtest::settings_from_yaml(violent_tank(threads, bands, walls)));
         shake(other, 1);
         const ParticleArrays& b = other.system().fluid();
         REQUIRE(a.size() == b.size());
