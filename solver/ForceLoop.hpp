@@ -4,12 +4,12 @@
 //
 // Symmetric form: each pair is evaluated once and its terms are added to both
 // particles. Determinism: the cell lines (rows or columns, CellList.hpp) are
-// cut into bands (up to 64, set by the particles' lines, never by the thread
-// count), each swept by one thread in cell order; a band's pairs reach only
-// into the first lines of the next band, whose sums go to a halo
-// accumulator added afterwards in a fixed order. So results are bitwise independent of the number of threads, and
-// any number of threads can share the bands (docs/sph.md "Performance and
-// determinism").
+// cut into bands (up to PairLoopScratch::kBlocks, set by the particles'
+// lines, never by the thread count), each swept by one thread in cell order;
+// a band's pairs reach only into the first lines of the next band, whose
+// sums go to a halo accumulator added afterwards in a fixed order. So
+// results are bitwise independent of the number of threads, and any number
+// of threads can share the bands (docs/sph.md "Performance and determinism").
 //
 // For target a and source b (r_ab = r_a - r_b, F = (1/r) dW/dr):
 //   drho_a/dt += m_b v_ab . r_ab F                                   (continuity)
