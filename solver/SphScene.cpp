@@ -35,9 +35,6 @@ sph::LiquidBox read_liquid_box(SceneSection& sph, double breadth, double height)
   return b;
 }
 
-double liquid_width(const sph::SphSettings& s) {
-  return s.initial_liquid.given() ? s.initial_liquid.y1 - s.initial_liquid.y0 : s.breadth;
-}
 }  // namespace
 
 sph::SphTankSettings read_sph_tank_settings(SceneSection& tank, const ShipSite& site) {
@@ -79,12 +76,12 @@ sph::SphTankSettings read_sph_tank_settings(SceneSection& tank, const ShipSite& 
   if (p.has("particles") && p.has("spacing"))
     p.fail("spacing", "either 'particles' or 'spacing', not both");
   if (p.has("spacing"))
-    s.spacing = p.number("spacing", Range{0.0, 0.5 * std::min(s.liquid_height(), liquid_width(s)), true, false}, "m");
+    s.spacing = p.number("spacing", Range{0.0, 0.5 * std::min(s.liquid_height(), s.liquid_width()), true, false}, "m");
   else
     s.particles = p.integer("particles", 3000, Range::between(16, kMaxParticles));
   if (s.spacing > 0) {
     // The particle count a spacing implies, bounded like `particles` (memory).
-    const double n = std::round(liquid_width(s) / s.spacing) * std::round(s.liquid_height() / s.spacing);
+    const double n = std::round(s.liquid_width() / s.spacing) * std::round(s.liquid_height() / s.spacing);
     if (n > kMaxParticles || n < 16)
       p.fail("spacing", "a spacing that gives 16 to " + std::to_string(kMaxParticles) + " fluid particles, got " +
                             std::to_string(n));

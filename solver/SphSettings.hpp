@@ -77,6 +77,8 @@ struct SphSettings {
 
   /// Height of the liquid at the start (m): the depth, or the initial box's (its fastest flow scales with sqrt(g H)).
   Real liquid_height() const { return initial_liquid.given() ? initial_liquid.z1 - initial_liquid.z0 : depth; }
+  /// Width of the liquid at the start (m): the breadth, or the initial box's.
+  Real liquid_width() const { return initial_liquid.given() ? initial_liquid.y1 - initial_liquid.y0 : breadth; }
 };
 
 }  // namespace slosh::sph

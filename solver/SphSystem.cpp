@@ -30,7 +30,7 @@ SphSystem::SphSystem(const SphSettings& s)
   if (box.given() && !(box.y0 >= geo_.y_left && box.y1 <= geo_.y_right && box.z0 >= 0.0 && box.z1 < s.height &&
                        box.y0 < box.y1 && box.z0 < box.z1))
     throw std::invalid_argument("SPH tank: the initial liquid box must be non-empty and inside the tank");
-  const Real y_lo = box.given() ? box.y0 : geo_.y_left, width = box.given() ? box.y1 - box.y0 : s.breadth;
+  const Real y_lo = box.given() ? box.y0 : geo_.y_left, width = s.liquid_width();
   const Real z_lo = box.given() ? box.z0 : 0.0, height = s.liquid_height();
   // Square lattice filling the region: nb columns, nd rows (spacing adjusted
   // so the lattice fills the region's rectangle exactly).
@@ -126,8 +126,8 @@ SphSystem::SphSystem(const SphSettings& s)
   // The pair loop's bands along rows or columns (CellList.hpp): a wide,
   // shallow liquid has few cell rows but many columns. Fixed by the scene,
   // never by the thread count; the fluid arrays are sorted the same way.
-  const Real liquid_width = s.initial_liquid.given() ? s.initial_liquid.y1 - s.initial_liquid.y0 : s.breadth;
-  const bool columns = s.bands == BandLines::Columns || (s.bands == BandLines::Auto && liquid_width > s.liquid_height());
+  const bool columns =
+      s.bands == BandLines::Columns || (s.bands == BandLines::Auto && s.liquid_width() > s.liquid_height());
   const CellOrder order = columns ? CellOrder::Columns : CellOrder::Rows;
   state_.last.cells.configure(geo_.y_left - margin, geo_.y_right + margin, geo_.z_bottom - margin,
                               geo_.z_roof + margin, pair_.search_radius, 2, order);

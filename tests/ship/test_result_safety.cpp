@@ -101,8 +101,6 @@ pid_t start_slosh(const std::string& command, const std::string& args, const std
   return pid;
 }
 
-pid_t start_sweep(const std::string& args, const std::string& err) { return start_slosh("sweep", args, err); }
-
 int wait_exit(pid_t pid) {
   int status = 0;
   waitpid(pid, &status, 0);
@@ -160,7 +158,7 @@ TEST_CASE("SigtermDuringASweepKeepsThePreviousResultAndAMarkedPartialOne", "[cli
   const std::string csv = slurp(out + "/sweep.csv"), h5 = slurp(out + "/sweep.h5");
 
   // 3 long frequencies, one at a time: SIGTERM once the first has finished.
-  const pid_t pid = start_sweep(scene() + " --omega 6,6.5,7 --periods 1500 --jobs 1 --out " + out, d + "/err");
+  const pid_t pid = start_slosh("sweep", scene() + " --omega 6,6.5,7 --periods 1500 --jobs 1 --out " + out, d + "/err");
   const bool first_done = wait_for([&] { return slurp(d + "/err").find("sweep 1/3") != std::string::npos; }, 60);
   kill(pid, SIGTERM);
   const int code = wait_exit(pid);
@@ -189,7 +187,7 @@ TEST_CASE("SigintBeforeAnyFrequencyFinishedExits130", "[cli][output][safety]") {
   const std::string out = d + "/out";
   REQUIRE(run_slosh("sweep " + scene() + " --omega 6 --out " + out, d + "/err0") == 0);
   const std::string csv = slurp(out + "/sweep.csv");
-  const pid_t pid = start_sweep(scene() + " --omega 6,6.5 --periods 5000 --jobs 2 --out " + out, d + "/err");
+  const pid_t pid = start_slosh("sweep", scene() + " --omega 6,6.5 --periods 5000 --jobs 2 --out " + out, d + "/err");
   const bool started = wait_for([&] { return exists(out + "/.slosh.lock"); }, 30);
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   kill(pid, SIGINT);
