@@ -29,7 +29,7 @@ class GhostWalls final : public Walls {
   static constexpr unsigned kLeft = 1, kRight = 2, kBottom = 4, kRoof = 8;  // WallImages::chosen: i << 4 | walls
   TankGeometry geo_;
   Real reach_, dx_;
-  int threads_;  // for the images' loop (WallContext::threads)
+  int threads_;  // for the images' loop and constrain() (WallContext::threads)
 };
 
 /// No keys of its own.
@@ -100,7 +100,10 @@ void GhostWalls::add_sources(const ParticleArrays& fluid, const std::vector<Real
 
 void GhostWalls::constrain(ParticleArrays& f) const {
   const Real d = 0.25 * dx_;
-  for (std::size_t i = 0; i < f.size(); ++i) {
+  const long n = static_cast<long>(f.size());
+  // Each particle by itself: the same result for any thread count.
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (long i = 0; i < n; ++i) {
     if (f.y[i] - geo_.y_left < d && f.vy[i] < 0.0) f.vy[i] = 0.0;
     if (geo_.y_right - f.y[i] < d && f.vy[i] > 0.0) f.vy[i] = 0.0;
     if (f.z[i] - geo_.z_bottom < d && f.vz[i] < 0.0) f.vz[i] = 0.0;

@@ -347,18 +347,32 @@ void SphSystem::resort_by_cell() {
   state_.last.cells_current = false;  // the fluid's indices changed
 }
 
+// H = m sum [r x v]_x + phi' m sum |r|^2, in index order. One compiled copy
+// (noinline) that measure() calls too, so that the two give the same bits
+// (-ffast-math may order sums and products differently where inlined).
+__attribute__((noinline)) Real SphSystem::angular_momentum() const {
+  const ParticleArrays& fluid = state_.fluid;
+  Real hr = 0, inert = 0;
+  for (std::size_t i = 0; i < fluid.size(); ++i) {
+    const Real y = fluid.y[i], z = fluid.z[i];
+    hr += y * fluid.vz[i] - z * fluid.vy[i];
+    inert += y * y + z * z;
+  }
+  const Real mass = fluid.mass;
+  return mass * hr + state_.last.frame.dphi * (mass * inert);
+}
+
 LiquidMeasures SphSystem::measure() const {
   const ParticleArrays& fluid = state_.fluid;
   const ParticleRates& rates = state_.last.rates;
   const FrameState& frame = state_.last.frame;
   LiquidMeasures m;
   const Real mass = fluid.mass;
-  Real mf = 0, hr = 0, inert = 0, sy = 0, sz = 0, ke = 0, v2max = 0;
+  Real mf = 0, inert = 0, sy = 0, sz = 0, ke = 0, v2max = 0;
   std::size_t inside = 0;
-  for (std::size_t i = 0; i < fluid.size(); ++i) {  // serial sums in index order: deterministic
+  for (std::size_t i = 0; i < fluid.size(); ++i) {  // in index order: deterministic
     const Real y = fluid.y[i], z = fluid.z[i], vy = fluid.vy[i], vz = fluid.vz[i];
     mf += y * rates.fz[i] - z * rates.fy[i];
-    hr += y * vz - z * vy;
     inert += y * y + z * z;
     sy += y;
     sz += z;
@@ -370,7 +384,7 @@ LiquidMeasures SphSystem::measure() const {
   const Real n = static_cast<Real>(fluid.size());
   m.moment_force = -mass * mf;
   m.inertia = mass * inert;
-  m.angular_momentum = mass * hr + frame.dphi * m.inertia;
+  m.angular_momentum = angular_momentum();
   m.weight_moment = mass * (sy * frame.g.z - sz * frame.g.y);
   m.centre_y = sy / n;
   m.centre_z = sz / n;

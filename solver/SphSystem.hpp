@@ -185,6 +185,9 @@ class SphSystem {
   Real stable_dt() const;
 
   LiquidMeasures measure() const;
+  /// measure().angular_momentum alone, bit for bit (what the kinematic
+  /// moment's fit samples after every step): two of its sums, not all.
+  Real angular_momentum() const;
   /// Force of the walls on the fluid inside a box (N/m; KernelQueries::wall_force), last evaluation.
   Vec2 wall_force(Real y0, Real y1, Real z0, Real z1) const {
     return queries_->wall_force(state_.last.sorted, state_.last.cells, y0, y1, z0, z1);

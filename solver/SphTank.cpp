@@ -88,7 +88,7 @@ void SphTank::do_advance(const slosh::RollMotion& a, const slosh::RollMotion& b)
     // The equilibrium start's settling phase, at rest at the first motion's angle.
     if (set_.settling_duration > 0) sys_.settle(a, set_.settling_duration, set_.settling_damping_time);
     sys_.start_at(a);
-    rec_.last_h = sys_.measure().angular_momentum;
+    rec_.last_h = sys_.angular_momentum();
     // The trapezoid's left end: the pressure in the frame the run starts in.
     for (std::size_t k = 0; k < rec_.sensor_stats.size(); ++k) {
       rec_.sensor_filters[k].reset(sensor_pressure(k));
@@ -108,7 +108,7 @@ void SphTank::do_advance(const slosh::RollMotion& a, const slosh::RollMotion& b)
   double t_prev = sys_.time();
   sys_.advance_to(b.t, [this, &t_prev](const SphSystem& s) {
     rec_.ht.push_back(s.time());
-    rec_.hv.push_back(s.measure().angular_momentum);
+    rec_.hv.push_back(s.angular_momentum());
     // Sensor peaks and impulses at every step (impacts last milliseconds).
     const double dt = s.time() - t_prev;
     for (std::size_t k = 0; k < rec_.sensor_stats.size(); ++k)

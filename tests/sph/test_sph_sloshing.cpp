@@ -138,3 +138,27 @@ TEST_CASE("SPH moment by the particle-force route agrees with the kinematic rout
   INFO("force route (" << af << ", " << bf << "), kinematic route (" << ak << ", " << bk << ") N m");
   CHECK(std::hypot(af - ak, bf - bk) < 0.02 * amp);
 }
+
+// The kinematic moment's fit samples H after every step by angular_momentum(),
+// which sums only what H needs; it must be measure()'s value to the bit (the
+// coupled runs' results depend on its rounding), in a rolling tank (phi' != 0).
+TEST_CASE("SPH angular momentum sampled alone equals measure()'s to the bit in a rolling tank", "[sph]") {
+  SphTank tank(sphtest::settings_from_yaml(slosh_tank("bottom_z: 0.0,", "")));
+  const double w = 0.8 * tank.natural_frequency(), T = 2 * std::acos(-1.0) / w;
+  const sphtest::RampedSine motion{2.0 * std::acos(-1.0) / 180.0, w, 0.5 * T};
+  slosh::RollMotion a = motion.at(0.0);
+  int equal = 0, samples = 0;
+  double largest = 0;
+  for (int k = 1; k <= 40; ++k) {
+    const slosh::RollMotion b = motion.at(k * T / 40);
+    tank.advance(a, b);
+    a = b;
+    const double alone = tank.system().angular_momentum(), all = tank.system().measure().angular_momentum;
+    equal += alone == all;
+    ++samples;
+    largest = std::max(largest, std::abs(all));
+  }
+  INFO(equal << " of " << samples << " samples equal; largest |H| " << largest << " kg m^2/s/m");
+  CHECK(equal == samples);
+  CHECK(largest > 1e-3);  // the liquid moves: H is not a trivial zero
+}
