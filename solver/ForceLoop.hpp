@@ -133,6 +133,11 @@ class ForceLoop final : public ForceModel {
     // so that a band's sums stay in one core's cache from the zeroing to the
     // rates (the band split, not the thread count, fixes every sum).
     const int threads = std::max(1, std::min(s.threads, bands));
+    // The rates' arrays as plain pointers: through the vectors, every store
+    // made the compiler reload their data pointers (they might alias).
+    Real *const FY = rates.fy.data(), *const FZ = rates.fz.data(), *const DRHO = rates.drho.data(),
+                *const UY = rates.uy.data(), *const UZ = rates.uz.data(), *const BDRHO = brates.drho.data();
+    const std::uint32_t* const INDEX = src.index.data();
 #pragma omp parallel num_threads(threads)
     {
       int first = 0, last = bands;
@@ -164,16 +169,16 @@ class ForceLoop final : public ForceModel {
           const SourceKind ka = KIND[a];
           if (ka == SourceKind::Ghost) continue;
           const PairSums& sum = ACC[a];
-          const std::size_t i = src.index[a];
+          const std::size_t i = INDEX[a];
           if (ka == SourceKind::Boundary) {
-            brates.drho[i] = sum.drho;
+            BDRHO[i] = sum.drho;
             continue;
           }
-          rates.fy[i] = sum.ay;
-          rates.fz[i] = sum.az;
-          rates.drho[i] = sum.drho;
-          rates.uy[i] = xsph ? AX[a].y : 0.0;
-          rates.uz[i] = xsph ? AX[a].z : 0.0;
+          FY[i] = sum.ay;
+          FZ[i] = sum.az;
+          DRHO[i] = sum.drho;
+          UY[i] = xsph ? AX[a].y : 0.0;
+          UZ[i] = xsph ? AX[a].z : 0.0;
         }
       }
     }

@@ -91,20 +91,29 @@ struct SourceParticles {
         index[k] = fluid ? static_cast<std::uint32_t>(i) : walls.index[i - f.n];
       }
     }
+    // Plain pointers: through the vectors, every store made the compiler
+    // reload their data pointers (they might alias).
+    Real *const Y = y.data(), *const Z = z.data(), *const VY = vy.data(), *const VZ = vz.data(),
+                *const RHO = rho.data(), *const P = p.data(), *const IRHO = inv_rho.data(),
+                *const POR = p_over_rho2.data(), *const TEN = tensile.data();
+    const Real *const WY = walls.y.data(), *const WZ = walls.z.data(), *const WVY = walls.vy.data(),
+               *const WVZ = walls.vz.data(), *const WRHO = walls.rho.data(), *const WP = walls.p.data();
+    const std::size_t* const ORDER = order.data();
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t i = order[k];
+      const std::size_t i = ORDER[k];
+      Real rk, pk;
       if (i < f.n) {
-        y[k] = f.y[i], z[k] = f.z[i], vy[k] = f.vy[i], vz[k] = f.vz[i], rho[k] = f.rho[i], p[k] = f.p[i];
+        Y[k] = f.y[i], Z[k] = f.z[i], VY[k] = f.vy[i], VZ[k] = f.vz[i], rk = f.rho[i], pk = f.p[i];
       } else {
         const std::size_t j = i - f.n;
-        y[k] = walls.y[j], z[k] = walls.z[j], vy[k] = walls.vy[j], vz[k] = walls.vz[j], rho[k] = walls.rho[j],
-        p[k] = walls.p[j];
+        Y[k] = WY[j], Z[k] = WZ[j], VY[k] = WVY[j], VZ[k] = WVZ[j], rk = WRHO[j], pk = WP[j];
       }
-      inv_rho[k] = 1.0 / rho[k];
-      const Real r2 = inv_rho[k] * inv_rho[k];
-      p_over_rho2[k] = p[k] * r2;
-      tensile[k] = tensile_particle_term(form, tensile_coefficient, p[k], r2);
+      RHO[k] = rk, P[k] = pk;
+      const Real ir = 1.0 / rk, r2 = ir * ir;
+      IRHO[k] = ir;
+      POR[k] = pk * r2;
+      TEN[k] = tensile_particle_term(form, tensile_coefficient, pk, r2);
     }
   }
 };
