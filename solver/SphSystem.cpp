@@ -227,7 +227,7 @@ void SphSystem::evaluate_at(Real t, bool positions_moved) {
   // predictor and the corrector). Otherwise the sources are sorted anew.
   const bool same_sources = ev.cells_current && fsrc.n + src.size() == ev.cells.order().size();
   bool keep = same_sources && !positions_moved;
-  if (same_sources && positions_moved && skin_ > 0.0) keep = within_skin(fsrc, src);
+  if (same_sources && positions_moved && skin_ > 0.0) keep = within_skin(fsrc);
   if (!keep && !ev.images.choose) {
     // A sort: the walls choose their images at these positions.
     src.clear();
@@ -249,6 +249,8 @@ void SphSystem::evaluate_at(Real t, bool positions_moved) {
   if (!keep) {
     ev.search_y = ev.sorted.y;
     ev.search_z = ev.sorted.z;
+    ev.sort_fluid_y.assign(fluid.y.begin(), fluid.y.end());
+    ev.sort_fluid_z.assign(fluid.z.begin(), fluid.z.end());
     ev.cells_current = true;
     scratch_.lists_valid = false;
   }
@@ -278,22 +280,20 @@ void SphSystem::evaluate_at(Real t, bool positions_moved) {
 }
 
 // Whether every source is within half the skin of where the last cell sort
-// put it (the sources in that sort's order). A NaN position counts as far.
-bool SphSystem::within_skin(const FluidSources& fluid, const SourceParticles& walls) const {
+// put it. The fluid alone is tested: the wall particles are fixed in the
+// tank frame, and a ghost image mirrors its fluid particle, so it has moved
+// as far. A NaN position counts as far.
+bool SphSystem::within_skin(const FluidSources& fluid) const {
   const SphEvaluation& ev = state_.last;
-  const std::size_t* order = ev.cells.order().data();
-  const Real* sy = ev.search_y.data();
-  const Real* sz = ev.search_z.data();
+  const Real *const y0 = ev.sort_fluid_y.data(), *const z0 = ev.sort_fluid_z.data();
+  const Real *const y = fluid.y, *const z = fluid.z;
   const Real lim2 = 0.25 * skin_ * skin_;
-  const long n = static_cast<long>(ev.cells.order().size());
-  const std::size_t nf = fluid.n;
+  const long n = static_cast<long>(fluid.n);
   int far = 0;  // a max is order-free: the same answer for any thread count
 #pragma omp parallel for schedule(static) num_threads(pair_.threads) reduction(max : far)
-  for (long k = 0; k < n; ++k) {
-    const std::size_t i = order[k];
-    const Real y = i < nf ? fluid.y[i] : walls.y[i - nf], z = i < nf ? fluid.z[i] : walls.z[i - nf];
-    const Real dy = y - sy[k], dz = z - sz[k];
-    if (!(dy * dy + dz * dz <= lim2)) far = 1;
+  for (long i = 0; i < n; ++i) {
+    const Real dy = y[i] - y0[i], dz = z[i] - z0[i];
+    far = dy * dy + dz * dz <= lim2 ? far : 1;
   }
   return far == 0;
 }

@@ -55,6 +55,8 @@ struct SphEvaluation {
   /// m, the sources' positions at the last cell sort (sorted order): the
   /// partner lists hold every pair within the search radius there (Verlet lists).
   std::vector<Real> search_y, search_z;
+  /// m, the fluid's positions at the last cell sort, by fluid index (the skin test).
+  std::vector<Real> sort_fluid_y, sort_fluid_z;
   WallImages images;         ///< the wall images chosen at the last cell sort (ghost walls)
   /// `cells` and the search positions belong to the current numbering of the
   /// sources (false after a re-sort, an exclusion or writable access to the fluid).
@@ -213,7 +215,7 @@ class SphSystem {
   /// The evaluation; positions_moved: they changed since the last evaluation
   /// (search again, unless every source is still within the Verlet skin).
   void evaluate_at(Real t, bool positions_moved);
-  bool within_skin(const FluidSources& fluid, const SourceParticles& walls) const;
+  bool within_skin(const FluidSources& fluid) const;
   void finish_step();
   void resort_by_cell();
   /// Repairs or excludes the particles with a density outside the band
