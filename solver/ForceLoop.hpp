@@ -145,8 +145,7 @@ class ForceLoop final : public ForceModel {
       PairLoopScratch::thread_bands(work, bands, omp_get_thread_num(), omp_get_num_threads(), first, last);
 #endif
       for (int blk = first; blk < last; ++blk) {
-        acc.zero(band_begin[blk], band_begin[blk + 1]);
-        acc.zero(n + band_begin[blk + 1], n + halo_end[blk]);
+        // (the band's sums and its halo start at zero: Accumulator)
 #ifdef SLOSH_SPH_AVX2
         band_sigma[blk] = isa_ == Isa::Avx512 ? sweep_band_avx512(c, blk)
                           : isa_ == Isa::Avx2   ? sweep_band_avx2(c, blk)
@@ -160,15 +159,20 @@ class ForceLoop final : public ForceModel {
       for (int blk = first; blk < last; ++blk) {
         // The halo from the band before into this band's first lines (fixed
         // order: own sums, then halo), then this band's rates.
+        // Each sum is zeroed once read, for the next evaluation (Accumulator).
         if (blk > 0)
           for (std::size_t a = band_begin[blk]; a < halo_end[blk - 1]; ++a) {
             ACC[a].ay += ACC[n + a].ay, ACC[a].az += ACC[n + a].az, ACC[a].drho += ACC[n + a].drho;
-            if (xsph) AX[a].y += AX[n + a].y, AX[a].z += AX[n + a].z;
+            ACC[n + a] = PairSums{};
+            if (xsph) AX[a].y += AX[n + a].y, AX[a].z += AX[n + a].z, AX[n + a] = Vec2{};
           }
         for (std::size_t a = band_begin[blk]; a < band_begin[blk + 1]; ++a) {
           const SourceKind ka = KIND[a];
+          const PairSums sum = ACC[a];
+          const Vec2 ax = xsph ? AX[a] : Vec2{};
+          ACC[a] = PairSums{};
+          if (xsph) AX[a] = Vec2{};
           if (ka == SourceKind::Ghost) continue;
-          const PairSums& sum = ACC[a];
           const std::size_t i = INDEX[a];
           if (ka == SourceKind::Boundary) {
             BDRHO[i] = sum.drho;
@@ -177,8 +181,8 @@ class ForceLoop final : public ForceModel {
           FY[i] = sum.ay;
           FZ[i] = sum.az;
           DRHO[i] = sum.drho;
-          UY[i] = xsph ? AX[a].y : 0.0;
-          UZ[i] = xsph ? AX[a].z : 0.0;
+          UY[i] = ax.y;
+          UZ[i] = ax.z;
         }
       }
     }

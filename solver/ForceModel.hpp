@@ -92,17 +92,15 @@ struct PairLoopScratch {
     Real ay, az, drho, unused;
   };
   // The sums by sorted source index; the XSPH sums apart, used only when on.
+  // All zero between evaluations: the pair loop zeroes each entry as it
+  // reads it (new entries of a resize are zero too), so that no separate
+  // pass clears them before the next evaluation.
   struct Accumulator {
     std::vector<PairSums> sums;
     std::vector<Vec2> xsph;
     void resize(std::size_t n, bool with_xsph) {
       sums.resize(n);
       xsph.resize(with_xsph ? n : 0);
-    }
-    void zero(std::size_t a, std::size_t b) {
-      b = std::max(a, b);
-      std::fill(sums.begin() + static_cast<long>(a), sums.begin() + static_cast<long>(b), PairSums{});
-      if (!xsph.empty()) std::fill(xsph.begin() + static_cast<long>(a), xsph.begin() + static_cast<long>(b), Vec2{});
     }
   };
   // Partners of each source of a band, in the order the search met them:
