@@ -177,6 +177,12 @@ TEST_CASE("Coupled SPH tanks of 100 and 200 particles roll the barge like the mu
 // So one run per resolution cannot show "closer when finer" at 100 against 200
 // particles; the mean of the two orders at each resolution does (-3.0 against
 // -2.6 %, -3.6 / -2.8 %, -3.2 / -2.5 % in the three builds).
+// Those figures are of 390be47. Since 931b2da (the angular momentum that the
+// kinematic moment samples is summed in its own loop) the rounding differs
+// again: 100 particles -2.6 / -3.7 % (rows / columns, avx512), -3.1 / -3.3
+// (avx2), -3.4 / -3.1 (baseline); 200 particles -2.8 / -2.5, -2.8 / -2.4,
+// -2.8 / -2.5; so the means -3.2 against -2.6, -3.2 / -2.6, -3.3 / -2.6 %;
+// worst period at 200 4.1-4.9 %, last period at 200 -1.1 to +2.2 %.
 TEST_CASE("Coupled SPH with little artificial viscosity converges to the multimodal roll in gentle case 1",
           "[sph][coupled]") {
   const double sw = 3.675e-3;
@@ -211,8 +217,8 @@ TEST_CASE("Coupled SPH with little artificial viscosity converges to the multimo
   CHECK(std::abs(mean[2]) < 0.035);
   CHECK(std::abs(mean[3]) < 0.035);
   CHECK(std::abs(mean200) < std::abs(mean100));  // closer when finer
-  CHECK(worst[2] < 0.06);  // the build-up periods lag (measured 4.2-5.1 % over orders and builds)
+  CHECK(worst[2] < 0.06);  // the build-up periods lag (measured 4.1-5.1 % over orders and builds)
   CHECK(worst[3] < 0.06);
-  CHECK(std::abs(last[2]) < 0.025);  // the last period (measured -0.7 to +0.7 %)
+  CHECK(std::abs(last[2]) < 0.025);  // the last period (measured -0.7 to +0.7 % at 390be47, -1.1 to +2.2 % since 931b2da)
   CHECK(std::abs(last[3]) < 0.025);
 }
