@@ -130,7 +130,7 @@ class ForceLoop final : public ForceModel {
     scratch.band_begin.assign(band_begin, band_begin + bands + 1);
     // One parallel region, each thread with the same contiguous run of bands
     // in both loops (about n / threads sources, PairLoopScratch::thread_bands),
-    // so that a band's sums stay in one core's cache from the zeroing to the
+    // so that a band's sums stay in one core's cache from the sweep to the
     // rates (the band split, not the thread count, fixes every sum).
     const int threads = std::max(1, std::min(s.threads, bands));
     // The rates' arrays as plain pointers: through the vectors, every store
